@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.20)
+project(uavvlc LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+option(UAVVLC_NATIVE "Compile with -march=native" ON)
+option(UAVVLC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(UAVVLC_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(UAVVLC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# Build facts recorded in every bench JSON `config.build` (bench/build_info.hpp.in).
+set(UAVVLC_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+if(UAVVLC_NATIVE)
+  set(UAVVLC_NATIVE_BOOL true)
+else()
+  set(UAVVLC_NATIVE_BOOL false)
+endif()
+if(UAVVLC_SANITIZE)
+  set(UAVVLC_SANITIZE_BOOL true)
+else()
+  set(UAVVLC_SANITIZE_BOOL false)
+endif()
+configure_file(bench/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
+
+# env/: the VLC environment. Knows nothing of planners.
+file(GLOB UAVVLC_ENV_SRC CONFIGURE_DEPENDS env/*.cpp)
+add_library(uavvlc_env STATIC ${UAVVLC_ENV_SRC})
+target_include_directories(uavvlc_env PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(uavvlc_env PUBLIC nlohmann_json::nlohmann_json)
+
+# planners/: one folder per family, every .cpp found here. Registry in planners/registry.cpp.
+file(GLOB_RECURSE UAVVLC_PLANNER_SRC CONFIGURE_DEPENDS planners/*.cpp)
+add_library(uavvlc_planners STATIC ${UAVVLC_PLANNER_SRC})
+target_include_directories(uavvlc_planners PUBLIC ${CMAKE_SOURCE_DIR} ${OMPL_INCLUDE_DIRS})
+target_link_libraries(uavvlc_planners PUBLIC uavvlc_env Eigen3::Eigen ${OMPL_LIBRARIES}
+  Boost::serialization Boost::filesystem Boost::system Threads::Threads)
+
+# bench/: wiring (sweep, JSON, tables) as a library so tests can drive it.
+file(GLOB UAVVLC_BENCH_SRC CONFIGURE_DEPENDS bench/lib/*.cpp)
+add_library(uavvlc_bench STATIC ${UAVVLC_BENCH_SRC})
+target_include_directories(uavvlc_bench PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(uavvlc_bench PUBLIC uavvlc_planners)
+
+add_executable(bench_all bench/bench_all.cpp)
+target_link_libraries(bench_all PRIVATE uavvlc_bench CLI11::CLI11)
+
+file(GLOB UAVVLC_MICRO_SRC CONFIGURE_DEPENDS bench/micro/*.cpp)
+add_executable(micro_bench ${UAVVLC_MICRO_SRC})
+target_link_libraries(micro_bench PRIVATE uavvlc_bench benchmark::benchmark benchmark::benchmark_main)
+
+enable_testing()
+file(GLOB UAVVLC_TEST_SRC CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(unit_tests ${UAVVLC_TEST_SRC})
+target_link_libraries(unit_tests PRIVATE uavvlc_bench GTest::gtest GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE
+  UAVVLC_BENCH_ALL="$<TARGET_FILE:bench_all>"
+  UAVVLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(unit_tests bench_all)
+include(GoogleTest)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -1,0 +1,204 @@
+#include "bench/lib/config.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "env/errors.hpp"
+#include "env/scenario.hpp"
+#include "planners/registry.hpp"
+
+namespace uavvlc {
+namespace {
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(text);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  if (!text.empty() && text.back() == sep) out.push_back("");
+  return out;
+}
+
+double parse_number(const std::string& s, const std::string& field) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (s.empty() || used != s.size() || !std::isfinite(v))
+    throw InputError(field + ": \"" + s + "\" is not a finite number");
+  return v;
+}
+
+void check_altitude_entry(const nlohmann::json& a) {
+  if (a.is_string() && a.get<std::string>() == "opt") return;
+  if (a.is_number() && std::isfinite(a.get<double>()) && a.get<double>() > 0) return;
+  throw InputError("sweep.altitudes: entry " + a.dump() + " must be \"opt\" or an altitude > 0 in metres");
+}
+
+}  // namespace
+
+std::vector<std::string> profile_names() { return {"paper", "quick"}; }
+
+nlohmann::json profile_json(const std::string& name) {
+  // Profiles fix the sweep and budgets. "quick": minutes on 2 cores.
+  // "paper": the paper's full sweep and budgets (Sec. IV), hours.
+  if (name == "quick")
+    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
+                       {"seeds", 3}}}};
+  if (name == "paper")
+    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
+                       {"seeds", 10}}}};
+  throw InputError("profile = \"" + name + "\" is unknown: must be one of paper, quick");
+}
+
+std::vector<nlohmann::json> parse_altitudes(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  for (const auto& item : split(text, ',')) {
+    if (item == "opt") {
+      out.push_back("opt");
+      continue;
+    }
+    const auto parts = split(item, ':');
+    if (parts.size() == 1) {
+      out.push_back(parse_number(item, "--altitudes"));
+    } else if (parts.size() == 3) {
+      const double a = parse_number(parts[0], "--altitudes START"), b = parse_number(parts[1], "--altitudes STOP"),
+                   st = parse_number(parts[2], "--altitudes STEP");
+      if (!(st > 0) || b < a)
+        throw InputError("--altitudes " + item + ": must be START:STOP:STEP with STEP > 0 and STOP >= START");
+      const int n = static_cast<int>(std::floor((b - a) / st + 1e-9));
+      if (n > 10000) throw InputError("--altitudes " + item + ": more than 10000 altitudes");
+      for (int k = 0; k <= n; ++k) out.push_back(std::round((a + k * st) * 1e9) / 1e9);
+    } else {
+      throw InputError("--altitudes: \"" + item + "\" must be opt, a number or START:STOP:STEP");
+    }
+  }
+  if (out.empty()) throw InputError("--altitudes: empty list");
+  for (const auto& a : out) check_altitude_entry(a);
+  return out;
+}
+
+std::vector<int> parse_int_list(const std::string& text, const std::string& field) {
+  std::vector<int> out;
+  for (const auto& item : split(text, ',')) {
+    const double v = parse_number(item, field);
+    if (v != std::floor(v) || std::abs(v) > 1e9) throw InputError(field + ": \"" + item + "\" is not an integer");
+    out.push_back(static_cast<int>(v));
+  }
+  if (out.empty()) throw InputError(field + ": empty list");
+  return out;
+}
+
+std::vector<std::string> parse_name_list(const std::string& text) {
+  std::vector<std::string> out = split(text, ',');
+  for (const auto& n : out)
+    if (n.empty()) throw InputError("--planners: empty planner name in \"" + text + "\"");
+  if (out.empty()) throw InputError("--planners: empty list");
+  return out;
+}
+
+void merge_config(BenchConfig& c, const nlohmann::json& patch) {
+  if (!patch.is_object()) throw InputError("config must be a JSON object");
+  for (const auto& [key, v] : patch.items()) {
+    if (key == "profile") {
+      if (!v.is_string()) throw InputError("config.profile must be a string: paper or quick");
+      profile_json(v.get<std::string>());  // validates the name
+      c.profile = v.get<std::string>();
+    } else if (key == "preset") {
+      if (!v.is_string()) throw InputError("config.preset must be a string: paper-calibrated or paper-literal");
+      preset(v.get<std::string>());
+      c.preset = v.get<std::string>();
+    } else if (key == "env") {
+      if (!v.is_object()) throw InputError("config.env must be an object of parameter overrides");
+      apply_overrides(EnvParams{}, v, "env");  // validates each key now
+      for (const auto& [k, x] : v.items()) c.env_overrides[k] = x;
+    } else if (key == "planners") {
+      if (!v.is_object()) throw InputError("config.planners must be an object: planner name -> parameters");
+      for (const auto& [name, params] : v.items()) {
+        make_planner(name)->set_params(params);  // validates
+        for (const auto& [k, x] : params.items()) c.planners[name][k] = x;
+      }
+    } else if (key == "sweep") {
+      if (!v.is_object()) throw InputError("config.sweep must be an object");
+      for (const auto& [sk, sv] : v.items()) {
+        if (sk == "planners") {
+          if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.planners must be a non-empty array");
+          c.sweep.planners.clear();
+          for (const auto& n : sv) {
+            if (!n.is_string()) throw InputError("config.sweep.planners: entries must be planner names");
+            c.sweep.planners.push_back(n.get<std::string>());
+          }
+        } else if (sk == "gu_counts") {
+          if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.gu_counts must be a non-empty array");
+          c.sweep.gu_counts.clear();
+          for (const auto& n : sv) {
+            if (!n.is_number_integer())
+              throw InputError("config.sweep.gu_counts: entries must be integers in [1, " +
+                               std::to_string(kMaxGuCount) + "]");
+            c.sweep.gu_counts.push_back(n.get<int>());
+          }
+        } else if (sk == "altitudes") {
+          if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.altitudes must be a non-empty array");
+          for (const auto& a : sv) check_altitude_entry(a);
+          c.sweep.altitudes = sv.get<std::vector<nlohmann::json>>();
+        } else if (sk == "seeds") {
+          if (!sv.is_number_integer()) throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
+          c.sweep.seeds = sv.get<int>();
+        } else if (sk == "altitudes_m") {
+          // informational (the resolved altitudes), ignored on input
+        } else {
+          throw InputError("config.sweep." + sk +
+                           " is not a known key; known: planners, gu_counts, altitudes, seeds");
+        }
+      }
+    } else if (key == "record_paths") {
+      if (!v.is_boolean()) throw InputError("config.record_paths must be true or false");
+      c.record_paths = v.get<bool>();
+    } else if (key == "build" || key == "resolved") {
+      // informational, written by bench_all; ignored on input
+    } else {
+      throw InputError("config." + key +
+                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths");
+    }
+  }
+}
+
+void finalize(BenchConfig& c) {
+  c.env = apply_overrides(preset(c.preset), c.env_overrides, "env");
+  if (c.sweep.seeds < 1 || c.sweep.seeds > 100000)
+    throw InputError("seeds = " + std::to_string(c.sweep.seeds) + " is out of range: must be an integer in [1, 100000]");
+  for (int I : c.sweep.gu_counts)
+    if (I < 1 || I > kMaxGuCount)
+      throw InputError("gu_counts: " + std::to_string(I) + " is out of range: must be an integer in [1, " +
+                       std::to_string(kMaxGuCount) + "]");
+  if (c.sweep.planners.empty()) throw InputError("planners: empty list");
+  for (const auto& n : c.sweep.planners) {
+    auto p = make_planner(n);  // unknown names -> InputError
+    p->set_params(c.planners.contains(n) ? c.planners[n] : nlohmann::json::object());
+  }
+  if (c.sweep.altitudes.empty()) throw InputError("altitudes: empty list");
+}
+
+void to_json(nlohmann::json& j, const BenchConfig& c) {
+  nlohmann::json planners = nlohmann::json::object();
+  for (const auto& n : c.sweep.planners) {
+    auto p = make_planner(n);
+    p->set_params(c.planners.contains(n) ? c.planners.at(n) : nlohmann::json::object());
+    planners[n] = p->params();  // every parameter with its value in force
+  }
+  j = {{"profile", c.profile},
+       {"preset", c.preset},
+       {"env", c.env},
+       {"planners", planners},
+       {"sweep",
+        {{"planners", c.sweep.planners},
+         {"gu_counts", c.sweep.gu_counts},
+         {"altitudes", c.sweep.altitudes},
+         {"seeds", c.sweep.seeds}}},
+       {"record_paths", c.record_paths}};
+}
+
+}  // namespace uavvlc

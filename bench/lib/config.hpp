@@ -1,0 +1,53 @@
+#pragma once
+// The bench configuration: everything a sweep uses. It is written verbatim as the
+// JSON `config` of the output and can be fed back with --config to reproduce
+// every number of that output (timings aside).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "env/params.hpp"
+
+namespace uavvlc {
+
+struct SweepSpec {
+  std::vector<std::string> planners;
+  std::vector<int> gu_counts;
+  // Each entry is "opt" (the closed-form h* of Eq. (11)) or an altitude in metres.
+  std::vector<nlohmann::json> altitudes;
+  int seeds = 3;  // seeds 1..seeds
+};
+
+struct BenchConfig {
+  std::string profile = "quick";
+  std::string preset = "paper-calibrated";
+  EnvParams env;                                          // preset with overrides applied
+  nlohmann::json env_overrides = nlohmann::json::object();  // as given, on top of the preset
+  nlohmann::json planners = nlohmann::json::object();     // name -> parameter overrides
+  SweepSpec sweep;
+  bool record_paths = false;  // add each run's replayed path (slot ends) to the JSON
+};
+
+std::vector<std::string> profile_names();
+// The profile as a config JSON object (sweep, planner budgets).
+nlohmann::json profile_json(const std::string& name);
+
+// Merges `patch` into the config. Keys: profile, preset, env, planners, sweep,
+// record_paths (and build / resolved, which are informational and ignored).
+// Throws InputError naming the field for anything malformed.
+void merge_config(BenchConfig& c, const nlohmann::json& patch);
+
+// Resolves the preset and overrides into c.env; validates the sweep.
+void finalize(BenchConfig& c);
+
+// Parses an altitude list: "opt", "13", "10,13,16", "10:25:1" (START:STOP:STEP,
+// STOP included when reached), or a mix separated by commas.
+std::vector<nlohmann::json> parse_altitudes(const std::string& text);
+std::vector<int> parse_int_list(const std::string& text, const std::string& field);
+std::vector<std::string> parse_name_list(const std::string& text);
+
+void to_json(nlohmann::json& j, const BenchConfig& c);
+
+}  // namespace uavvlc

@@ -1,0 +1,31 @@
+#pragma once
+// Output side: the bench JSON document (schema uavvlc.bench/1), its summary, and
+// the paper-style table printed to stdout.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/lib/config.hpp"
+#include "bench/lib/sweep.hpp"
+#include "env/channel.hpp"
+
+namespace uavvlc {
+
+inline constexpr const char* kSchema = "uavvlc.bench/1";
+
+nlohmann::json derived_json(const Channel& ch);
+// Per planner x gu_count x altitude, in the order the runs came.
+nlohmann::json summarize(const nlohmann::json& runs);
+nlohmann::json make_document(const BenchConfig& c, const Channel& ch, const std::vector<double>& altitudes,
+                             const nlohmann::json& runs);
+
+// "mean +- std" of distance per planner (columns) and GU count (rows), one block per altitude.
+std::string paper_table(const nlohmann::json& summary);
+
+// Writes atomically: FILE.tmp.<pid>, then rename. Throws InputError on failure.
+void write_file_atomic(const std::string& path, const std::string& content);
+// Fails early (InputError) when `path` could not be written later.
+void check_writable(const std::string& path);
+
+}  // namespace uavvlc

@@ -1,0 +1,72 @@
+#include "bench/lib/sweep.hpp"
+
+#include <chrono>
+
+#include "env/rng.hpp"
+#include "env/scenario.hpp"
+#include "planners/registry.hpp"
+
+namespace uavvlc {
+
+std::vector<double> resolve_altitudes(const BenchConfig& c, const Channel& ch) {
+  std::vector<double> out;
+  for (const auto& a : c.sweep.altitudes) {
+    const double h = a.is_string() ? ch.optimal_altitude() : a.get<double>();
+    check_feasible(ch, h);
+    out.push_back(h);
+  }
+  return out;
+}
+
+std::vector<Cell> make_cells(const BenchConfig& c, const std::vector<double>& altitudes) {
+  std::vector<Cell> cells;
+  for (const auto& p : c.sweep.planners)
+    for (int I : c.sweep.gu_counts)
+      for (double h : altitudes)
+        for (int seed = 1; seed <= c.sweep.seeds; ++seed) cells.push_back({p, I, h, seed});
+  return cells;
+}
+
+std::uint64_t planner_seed(const Cell& cell) {
+  return mix_seed(static_cast<std::uint64_t>(cell.seed), static_cast<std::uint64_t>(cell.gu_count), 0x91A77E5ULL);
+}
+
+RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell) {
+  const Scenario sc = make_scenario(ch, cell.gu_count, cell.altitude_m, static_cast<std::uint64_t>(cell.seed));
+  auto planner = make_planner(cell.planner);
+  planner->set_params(c.planners.contains(cell.planner) ? c.planners.at(cell.planner) : nlohmann::json::object());
+  const TerminationCondition stop;
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanOutput out = planner->solve(sc, planner_seed(cell), stop);
+  const auto t1 = std::chrono::steady_clock::now();
+  RunRecord r;
+  r.cell = cell;
+  r.status = to_string(out.status);
+  r.plan_time_s = std::chrono::duration<double>(t1 - t0).count();
+  r.waypoints = out.path.size();
+  r.info = std::move(out.info);
+  r.replay = replay(sc, out.path);  // the judge
+  return r;
+}
+
+nlohmann::json to_json(const RunRecord& r, bool record_path) {
+  nlohmann::json j = {{"planner", r.cell.planner},
+                      {"gu_count", r.cell.gu_count},
+                      {"altitude_m", r.cell.altitude_m},
+                      {"seed", r.cell.seed},
+                      {"status", r.status},
+                      {"served_all", r.replay.served_all},
+                      {"served_count", r.replay.served_count},
+                      {"distance_m", r.replay.distance_m},
+                      {"slots", r.replay.slots},
+                      {"plan_time_s", r.plan_time_s},
+                      {"path_length_m", r.replay.path_length_m},
+                      {"waypoints", r.waypoints},
+                      {"refused_moves", r.replay.refused_moves},
+                      {"max_slot_m", r.replay.max_slot_m},
+                      {"info", r.info}};
+  if (record_path) j["flown_path"] = r.replay.flown;
+  return j;
+}
+
+}  // namespace uavvlc

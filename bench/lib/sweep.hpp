@@ -1,0 +1,46 @@
+#pragma once
+// The sweep: parameters -> scenario -> planner -> path -> mission replay -> metrics.
+// bench/ only wires env/ and planners/; the replay is the only judge.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/lib/config.hpp"
+#include "env/channel.hpp"
+#include "env/mission.hpp"
+
+namespace uavvlc {
+
+struct Cell {
+  std::string planner;
+  int gu_count = 0;
+  double altitude_m = 0.0;
+  int seed = 0;
+};
+
+struct RunRecord {
+  Cell cell;
+  std::string status;  // the planner's PlanStatus
+  ReplayResult replay;
+  double plan_time_s = 0.0;
+  std::size_t waypoints = 0;
+  nlohmann::json info;  // planner extras
+};
+
+// Resolved altitudes ("opt" -> Eq. (11)), each checked for feasibility before any planning.
+std::vector<double> resolve_altitudes(const BenchConfig& c, const Channel& ch);
+
+// Cells in a fixed order: planner (as listed), gu_count, altitude, seed.
+std::vector<Cell> make_cells(const BenchConfig& c, const std::vector<double>& altitudes);
+
+// Seed of a cell's planner: depends on (seed, I) only, the same for every planner.
+std::uint64_t planner_seed(const Cell& cell);
+
+RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell);
+
+nlohmann::json to_json(const RunRecord& r, bool record_path);
+
+}  // namespace uavvlc

@@ -1,0 +1,85 @@
+#include "planners/planner.hpp"
+
+#include <cmath>
+
+#include "env/errors.hpp"
+
+namespace uavvlc {
+
+std::string to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::exact: return "exact";
+    case PlanStatus::approximate: return "approximate";
+    case PlanStatus::timeout: return "timeout";
+    case PlanStatus::failed: return "failed";
+  }
+  return "failed";
+}
+
+TerminationCondition::TerminationCondition(double wall_limit_s)
+    : deadline_(std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(wall_limit_s > 0 ? wall_limit_s : 0.0))),
+      has_deadline_(wall_limit_s > 0) {}
+
+bool TerminationCondition::operator()() const {
+  if (interrupt_flag().load(std::memory_order_relaxed)) return true;
+  return has_deadline_ && std::chrono::steady_clock::now() >= deadline_;
+}
+
+std::atomic<bool>& TerminationCondition::interrupt_flag() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+void Planner::set_params(const nlohmann::json& overrides) {
+  const std::string where = "planners." + name();
+  if (!overrides.is_object()) throw InputError(where + " must be a JSON object of parameters");
+  const auto specs = declared_params();
+  for (const auto& [key, value] : overrides.items()) {
+    const ParamSpec* spec = nullptr;
+    for (const auto& s : specs)
+      if (s.name == key) spec = &s;
+    if (!spec) {
+      std::string known;
+      for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
+      throw InputError(where + "." + key + " is not a parameter of " + name() +
+                       "; known: " + (known.empty() ? "(none)" : known));
+    }
+    const auto& d = spec->default_value;
+    const std::string field = where + "." + key;
+    if (d.is_boolean()) {
+      if (!value.is_boolean()) throw InputError(field + " has the wrong type: must be true or false");
+    } else if (d.is_string()) {
+      bool ok = value.is_string();
+      if (ok && !spec->choices.empty()) {
+        ok = false;
+        for (const auto& c : spec->choices) ok = ok || value.get<std::string>() == c;
+      }
+      if (!ok) {
+        std::string cs;
+        for (const auto& c : spec->choices) cs += (cs.empty() ? "" : ", ") + c;
+        throw InputError(field + " must be one of: " + cs);
+      }
+    } else {
+      const bool is_int = d.is_number_integer();
+      const auto range = std::string(is_int ? "an integer" : "a number") + " in [" +
+                         nlohmann::json(spec->min).dump() + ", " + nlohmann::json(spec->max).dump() + "]";
+      if (!value.is_number() || (is_int && !value.is_number_integer()))
+        throw InputError(field + " has the wrong type (" + value.type_name() + "): must be " + range);
+      const double v = value.get<double>();
+      if (!std::isfinite(v) || v < spec->min || v > spec->max)
+        throw InputError(field + " = " + value.dump() + " is out of range: must be " + range);
+    }
+  }
+  overrides_ = overrides;
+}
+
+nlohmann::json Planner::params() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& s : declared_params()) out[s.name] = s.default_value;
+  for (const auto& [k, v] : overrides_.items()) out[k] = v;
+  return out;
+}
+
+}  // namespace uavvlc

@@ -1,0 +1,40 @@
+#include "planners/registry.hpp"
+
+#include <map>
+
+#include "env/errors.hpp"
+
+namespace uavvlc {
+
+#define UAVVLC_PLANNER(name, fn) std::unique_ptr<Planner> fn();
+#include "planners/planners.def"
+#undef UAVVLC_PLANNER
+
+namespace {
+const std::map<std::string, PlannerAllocator>& registry() {
+  static const std::map<std::string, PlannerAllocator> r = {
+#define UAVVLC_PLANNER(name, fn) {name, fn},
+#include "planners/planners.def"
+#undef UAVVLC_PLANNER
+  };
+  return r;
+}
+}  // namespace
+
+std::vector<std::string> planner_names() {
+  std::vector<std::string> out;
+  for (const auto& [n, _] : registry()) out.push_back(n);
+  return out;
+}
+
+std::unique_ptr<Planner> make_planner(const std::string& name) {
+  const auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("planner \"" + name + "\" is unknown: must be one of " + known);
+  }
+  return it->second();
+}
+
+}  // namespace uavvlc

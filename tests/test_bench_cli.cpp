@@ -1,0 +1,112 @@
+// bench_all end to end: the JSON schema, reproducibility from `config`, and
+// every bad-input path (exit code 2, a message naming the field, nothing written).
+#include <gtest/gtest.h>
+
+#include "tests/cli_util.hpp"
+
+using namespace uavvlc::testing;
+namespace fs = std::filesystem;
+
+TEST(BenchAll, WritesTheDocumentedSchema) {
+  const auto dir = temp_dir("schema");
+  const auto out = dir / "a.json";
+  const auto r = run_bench_all("--planners scan --gu-counts 10,12 --seeds 2 --quiet --record-paths --out " +
+                               out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("mean +- std"), std::string::npos) << r.output;
+  const auto doc = read_json(out);
+  EXPECT_EQ(doc.at("schema"), "uavvlc.bench/1");
+  for (const char* k : {"lambertian_order", "H_th", "lambda", "h0", "h_opt_m", "service_radius_m",
+                        "reception_radius_m"})
+    EXPECT_TRUE(doc.at("derived").contains(k)) << k;
+  EXPECT_NEAR(doc["derived"]["h_opt_m"].get<double>(), 13.0, 1e-3);
+  ASSERT_EQ(doc.at("runs").size(), 4u);
+  for (const auto& run : doc["runs"]) {
+    for (const char* k : {"planner", "gu_count", "altitude_m", "seed", "served_all", "distance_m", "slots",
+                          "plan_time_s", "flown_path"})
+      EXPECT_TRUE(run.contains(k)) << k;
+    EXPECT_TRUE(run["served_all"].get<bool>());
+  }
+  ASSERT_EQ(doc.at("summary").size(), 2u);
+  for (const char* k : {"n", "distance_mean_m", "distance_std_m", "served_all_rate"})
+    EXPECT_TRUE(doc["summary"][0].contains(k)) << k;
+  EXPECT_EQ(doc["config"]["env"]["C_th_bps_hz"], 6.19);
+  EXPECT_EQ(doc["config"]["planners"]["scan"]["margin"], 1e-6);
+  fs::remove_all(dir);
+}
+
+static nlohmann::json without_times(nlohmann::json runs) {
+  for (auto& r : runs) r.erase("plan_time_s");
+  return runs;
+}
+
+TEST(BenchAll, ConfigReproducesTheRuns) {
+  const auto dir = temp_dir("repro");
+  const auto a = dir / "a.json", b = dir / "b.json", cfg = dir / "cfg.json";
+  ASSERT_EQ(run_bench_all("--planners scan --gu-counts 11 --altitudes 12,opt --seeds 2 --set env.K_up=2 --quiet "
+                          "--out " + a.string()).code, 0);
+  const auto doc_a = read_json(a);
+  write_text(cfg, doc_a["config"].dump());
+  const auto r = run_bench_all("--config " + cfg.string() + " --quiet --out " + b.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto doc_b = read_json(b);
+  EXPECT_EQ(doc_b["config"], doc_a["config"]);
+  EXPECT_EQ(without_times(doc_b["runs"]), without_times(doc_a["runs"]));
+  EXPECT_EQ(doc_a["config"]["env"]["K_up"], 2);
+  fs::remove_all(dir);
+}
+
+struct BadInput {
+  const char* args;
+  const char* must_mention;
+};
+
+class BenchAllBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BenchAllBadInput, ExitsTwoNamingTheFieldAndWritesNothing) {
+  const auto dir = temp_dir("bad");
+  const auto out = dir / "out.json";
+  write_text(dir / "malformed.json", "{\"env\": {");
+  write_text(dir / "unknown.json", R"({"env": {"bogus": 1}})");
+  write_text(dir / "wrongtype.json", R"({"sweep": {"seeds": "three"}})");
+  write_text(dir / "topkey.json", R"({"sweeps": {}})");
+  std::string args = GetParam().args;
+  for (std::string::size_type p; (p = args.find("DIR")) != std::string::npos;) args.replace(p, 3, dir.string());
+  if (args.find("--out") == std::string::npos) args += " --out " + out.string();
+  const auto r = run_bench_all(args + " --quiet");
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(GetParam().must_mention), std::string::npos) << args << "\n" << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 4);  // no temp files left
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Paths, BenchAllBadInput,
+    ::testing::Values(BadInput{"--preset paper-literal", "infeasible physics"},
+                      BadInput{"--preset nope", "preset"},
+                      BadInput{"--planners scan,bogus", "planner \"bogus\" is unknown"},
+                      BadInput{"--gu-counts 0", "gu_counts"},
+                      BadInput{"--gu-counts 10,x", "--gu-counts"},
+                      BadInput{"--seeds 0", "seeds"},
+                      BadInput{"--altitudes 9", "h_min"},
+                      BadInput{"--altitudes 30", "infeasible physics"},
+                      BadInput{"--altitudes 10:5:1", "START:STOP:STEP"},
+                      BadInput{"--altitudes nan", "--altitudes"},
+                      BadInput{"--set env.K_up=0", "env.K_up"},
+                      BadInput{"--set env.d_max_m=-1", "env.d_max_m"},
+                      BadInput{"--set env.D_m=0", "env.D_m"},
+                      BadInput{"--set env.C_th_bps_hz=\\\"x\\\"", "env.C_th_bps_hz has the wrong type"},
+                      BadInput{"--set planners.scan.margin=3", "planners.scan.margin"},
+                      BadInput{"--config DIR/malformed.json", "malformed JSON"},
+                      BadInput{"--config DIR/unknown.json", "env.bogus"},
+                      BadInput{"--config DIR/wrongtype.json", "config.sweep.seeds"},
+                      BadInput{"--config DIR/topkey.json", "config.sweeps"},
+                      BadInput{"--config DIR/missing.json", "cannot be read"},
+                      BadInput{"--out DIR/nofolder/x.json", "does not exist"},
+                      BadInput{"--bogus-flag", "bogus"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) {
+      std::string n;
+      for (const char* c = info.param.args; *c; ++c) n += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+      return n + "_" + std::to_string(info.index);
+    });

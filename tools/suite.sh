@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The suite's one entry point (README "Two commands"):
+#   bash tools/suite.sh bench [bench_all flags...]   install what is missing, build (Release), run bench_all
+#   bash tools/suite.sh test                         install what is missing, build (Release), run every test
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-}
+[ $# -gt 0 ] && shift
+case "$mode" in bench|test|build) ;; *) echo "usage: bash tools/suite.sh bench|test|build [args]" >&2; exit 2 ;; esac
+
+# Debian 12 packages the build and the tests use (libompl-dev needs the Boost
+# libraries at link time without depending on them).
+pkgs=(cmake ninja-build g++ pkg-config libompl-dev libboost-serialization-dev libboost-filesystem-dev
+      libboost-system-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+      libcli11-dev python3 python3-matplotlib python3-numpy parallel ompl-demos sqlite3)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "suite: installing ${missing[*]}" >&2
+  sudo_cmd=(); [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build=${UAVVLC_BUILD_DIR:-build}
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release ${UAVVLC_CMAKE_ARGS:-} >/dev/null
+cmake --build "$build" -j "$(nproc)"
+
+case "$mode" in
+  bench) exec "$build/bench_all" --out "$build/bench_quick.json" "$@" ;;
+  test) exec ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@" ;;
+  build) ;;
+esac
