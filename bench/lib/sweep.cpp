@@ -46,6 +46,7 @@ RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell) {
   r.waypoints = out.path.size();
   r.info = std::move(out.info);
   r.replay = replay(sc, out.path);  // the judge
+  r.scenario = sc;
   return r;
 }
 
@@ -64,8 +65,13 @@ nlohmann::json to_json(const RunRecord& r, bool record_path) {
                       {"waypoints", r.waypoints},
                       {"refused_moves", r.replay.refused_moves},
                       {"max_slot_m", r.replay.max_slot_m},
+                      {"service_radius_m", r.scenario.service_radius_m},
+                      {"reception_radius_m", r.scenario.reception_radius_m},
                       {"info", r.info}};
-  if (record_path) j["flown_path"] = r.replay.flown;
+  if (record_path) {
+    j["flown_path"] = r.replay.flown;
+    j["scenario"] = r.scenario;
+  }
   return j;
 }
 

@@ -11,6 +11,7 @@
 #include "bench/lib/config.hpp"
 #include "env/channel.hpp"
 #include "env/mission.hpp"
+#include "env/scenario.hpp"
 
 namespace uavvlc {
 
@@ -28,6 +29,7 @@ struct RunRecord {
   double plan_time_s = 0.0;
   std::size_t waypoints = 0;
   nlohmann::json info;  // planner extras
+  Scenario scenario;    // what was flown over (GUs, radii at this altitude), for the JSON
 };
 
 // Resolved altitudes ("opt" -> Eq. (11)), each checked for feasibility before any planning.
@@ -41,6 +43,9 @@ std::uint64_t planner_seed(const Cell& cell);
 
 RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell);
 
+// Every run carries the service and reception radii at its altitude; with
+// record_path also `flown_path` and the full `scenario` (GUs, start, area) so a
+// trajectory can be drawn (Fig. 2(b)) from the JSON alone.
 nlohmann::json to_json(const RunRecord& r, bool record_path);
 
 }  // namespace uavvlc
