@@ -77,3 +77,10 @@ target_compile_definitions(unit_tests PRIVATE
 add_dependencies(unit_tests bench_all)
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The plotting tool (tools/plot_figures.py) on a small bench_all output: every figure, and bad
+# input rejected. Debian's python3 (with python3-matplotlib), not whatever `python3` is on PATH.
+add_test(NAME plot_figures
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/test_plot_figures.py
+          $<TARGET_FILE:bench_all> ${CMAKE_SOURCE_DIR}/tools/plot_figures.py)
+set_tests_properties(plot_figures PROPERTIES TIMEOUT 300)
