@@ -46,10 +46,10 @@ nlohmann::json profile_json(const std::string& name) {
   // Profiles fix the sweep and budgets. "quick": minutes on 2 cores.
   // "paper": the paper's full sweep and budgets (Sec. IV), hours.
   if (name == "quick")
-    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
+    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
                        {"seeds", 3}}}};
   if (name == "paper")
-    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
+    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
                        {"seeds", 10}}}};
   throw InputError("profile = \"" + name + "\" is unknown: must be one of paper, quick");
 }

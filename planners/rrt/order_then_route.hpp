@@ -1,0 +1,30 @@
+#pragma once
+// The order-then-route planners of the paper's Sec. IV (GREEDY-RRT, ACO-RRT): a
+// visiting policy picks the next GU, the shared LegRouter flies an RRT leg into its
+// service disk, and the environment's replay of the path so far tells which GUs are
+// served already (also those served on the way to another target): those are never
+// targeted again. That replay is only the planner's belief while planning; the
+// bench scores the final path with its own replay.
+#include <functional>
+#include <vector>
+
+#include "planners/planner.hpp"
+#include "planners/rrt/leg_router.hpp"
+
+namespace uavvlc::rrt {
+
+// Next GU to visit from position `at`, among those with open[i] true (at least one).
+using VisitPolicy = std::function<int(Vec2 at, const std::vector<char>& open)>;
+
+class OrderThenRoutePlanner : public Planner {
+ public:
+  OrderThenRoutePlanner() { init_ompl_once(); }
+  std::vector<ParamSpec> declared_params() const override;  // the routing parameters
+  PlanOutput solve(const Scenario& s, std::uint64_t seed, const TerminationCondition& stop) override;
+
+ protected:
+  // Builds the policy for one solve (e.g. runs ACS); may add to `info`.
+  virtual VisitPolicy make_policy(const Scenario& s, std::uint64_t seed, nlohmann::json& info) const = 0;
+};
+
+}  // namespace uavvlc::rrt
