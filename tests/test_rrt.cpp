@@ -265,7 +265,7 @@ TEST(Acs, NeverWorseThanNearestNeighbourAndAValidOrder) {
 
 TEST(Acs, WithinTwoPercentOfTheOptimalOrderOnSmallInstances) {
   double worst = 0.0;
-  int strictly_better_than_nn = 0;
+  int strictly_better_than_nn = 0, optimal = 0;
   for (int I : {6, 8, 10})
     for (std::uint64_t seed = 1; seed <= 15; ++seed) {
       const auto c = centre_costs(scenario(I, seed));
@@ -275,9 +275,11 @@ TEST(Acs, WithinTwoPercentOfTheOptimalOrderOnSmallInstances) {
       EXPECT_LE(r.length, 1.02 * opt) << "I=" << I << " seed=" << seed;
       worst = std::max(worst, r.length / opt - 1.0);
       strictly_better_than_nn += r.length < r.nn_length - 1e-9;
+      optimal += r.length <= opt + 1e-9;
     }
   EXPECT_GT(strictly_better_than_nn, 0);
   RecordProperty("worst_gap_percent", std::to_string(100 * worst));
+  RecordProperty("optimal_of_45", optimal);
 }
 
 TEST(Acs, SameSeedSameOrder) {
