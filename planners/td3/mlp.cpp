@@ -1,0 +1,122 @@
+#include "planners/td3/mlp.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "env/rng.hpp"
+
+namespace uavvlc::td3 {
+
+Mlp::Mlp(const std::vector<int>& sizes, OutputActivation out, std::uint64_t seed) : sizes_(sizes), out_(out) {
+  if (sizes.size() < 2) throw std::invalid_argument("Mlp: needs at least an input and an output size");
+  Rng rng(seed);
+  const int L = static_cast<int>(sizes.size()) - 1;
+  W_.resize(L);
+  b_.resize(L);
+  dW_.resize(L);
+  db_.resize(L);
+  for (int k = 0; k < L; ++k) {
+    const int in = sizes[k], o = sizes[k + 1];
+    const float bound = 1.0f / std::sqrt(static_cast<float>(in));
+    W_[k].resize(o, in);
+    b_[k].resize(o);
+    for (int c = 0; c < in; ++c)
+      for (int r = 0; r < o; ++r) W_[k](r, c) = static_cast<float>(rng.uniform(-bound, bound));
+    for (int r = 0; r < o; ++r) b_[k](r) = static_cast<float>(rng.uniform(-bound, bound));
+    dW_[k].setZero(o, in);
+    db_[k].setZero(o);
+  }
+}
+
+std::size_t Mlp::parameter_count() const {
+  std::size_t n = 0;
+  for (int k = 0; k < layers(); ++k) n += W_[k].size() + b_[k].size();
+  return n;
+}
+
+void Mlp::prepare(MlpWorkspace& ws, int batch) const {
+  const int L = layers();
+  ws.act.resize(L + 1);
+  ws.grad.resize(L + 1);
+  for (int k = 0; k <= L; ++k) {
+    ws.act[k].resize(sizes_[k], batch);
+    ws.grad[k].resize(sizes_[k], batch);
+  }
+  ws.input_grad.resize(sizes_[0], batch);
+}
+
+const MatF& Mlp::forward(MlpWorkspace& ws) const {
+  const int L = layers();
+  for (int k = 0; k < L; ++k) {
+    MatF& z = ws.act[k + 1];
+    z.noalias() = W_[k] * ws.act[k];
+    z.colwise() += b_[k];
+    if (k + 1 < L)
+      z = z.cwiseMax(0.0f);  // ReLU
+    else if (out_ == OutputActivation::tanh)
+      z = z.array().tanh().matrix();
+  }
+  return ws.act[L];
+}
+
+void Mlp::backward(MlpWorkspace& ws, const MatF& dout, bool accumulate_params, bool want_input_grad) {
+  const int L = layers();
+  MatF& gL = ws.grad[L];
+  if (out_ == OutputActivation::tanh)
+    gL = dout.array() * (1.0f - ws.act[L].array().square());  // d tanh = 1 - y^2
+  else
+    gL = dout;
+  for (int k = L - 1; k >= 0; --k) {
+    const MatF& g = ws.grad[k + 1];
+    if (accumulate_params) {
+      dW_[k].noalias() = g * ws.act[k].transpose();
+      db_[k] = g.rowwise().sum();
+    }
+    if (k > 0) {
+      MatF& gk = ws.grad[k];
+      gk.noalias() = W_[k].transpose() * g;
+      gk = (ws.act[k].array() > 0.0f).select(gk, 0.0f);  // ReLU'
+    } else if (want_input_grad) {
+      ws.input_grad.noalias() = W_[0].transpose() * g;
+    }
+  }
+}
+
+void Mlp::soft_update_into(Mlp& target, float tau) const {
+  for (int k = 0; k < layers(); ++k) {
+    target.W_[k] = tau * W_[k] + (1.0f - tau) * target.W_[k];
+    target.b_[k] = tau * b_[k] + (1.0f - tau) * target.b_[k];
+  }
+}
+
+Adam::Adam(const Mlp& net, AdamConfig cfg) : cfg_(cfg) {
+  for (int k = 0; k < net.layers(); ++k) {
+    mW_.push_back(MatF::Zero(net.W()[k].rows(), net.W()[k].cols()));
+    vW_.push_back(MatF::Zero(net.W()[k].rows(), net.W()[k].cols()));
+    mb_.push_back(VecF::Zero(net.b()[k].size()));
+    vb_.push_back(VecF::Zero(net.b()[k].size()));
+  }
+}
+
+namespace {
+template <class P, class M>
+void adam_update(P& p, const P& g, M& m, M& v, float b1, float b2, float step, float inv_sqrt_bc2, float eps) {
+  m = b1 * m + (1.0f - b1) * g;
+  v.array() = b2 * v.array() + (1.0f - b2) * g.array().square();
+  p.array() -= step * m.array() / (v.array().sqrt() * inv_sqrt_bc2 + eps);
+}
+}  // namespace
+
+void Adam::step(Mlp& net) {
+  ++t_;
+  const float b1 = cfg_.beta1, b2 = cfg_.beta2;
+  const float bc1 = 1.0f - std::pow(b1, static_cast<float>(t_));
+  const float bc2 = 1.0f - std::pow(b2, static_cast<float>(t_));
+  const float step = cfg_.lr / bc1, inv_sqrt_bc2 = 1.0f / std::sqrt(bc2);
+  for (int k = 0; k < net.layers(); ++k) {
+    adam_update(net.W()[k], net.dW()[k], mW_[k], vW_[k], b1, b2, step, inv_sqrt_bc2, cfg_.eps);
+    adam_update(net.b()[k], net.db()[k], mb_[k], vb_[k], b1, b2, step, inv_sqrt_bc2, cfg_.eps);
+  }
+}
+
+}  // namespace uavvlc::td3

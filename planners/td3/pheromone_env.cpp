@@ -1,0 +1,65 @@
+#include "planners/td3/pheromone_env.hpp"
+
+#include <cmath>
+
+namespace uavvlc::td3 {
+
+PheromoneEnv::PheromoneEnv(const Scenario& s, const PheromoneReward& r, int step_cap)
+    : m_(s), rw_(r), step_cap_(step_cap), I_(s.gu_count()), rsv_(s.service_radius_m), rrx_(s.reception_radius_m),
+      d_prev_(s.gus.size()), d_now_(s.gus.size()) {}
+
+double PheromoneEnv::heading(float a0) { return M_PI * (static_cast<double>(a0) + 1.0); }
+double PheromoneEnv::speed_frac(float a1) { return 0.5 * (static_cast<double>(a1) + 1.0); }
+
+double PheromoneEnv::r_tanh(double z) const { return 2.0 / (1.0 + std::exp(-z / (I_ * rw_.kappa_cov))) - 1.0; }
+
+void PheromoneEnv::distances(std::vector<double>& d) const {
+  const auto& gus = m_.scenario().gus;
+  const Vec2 p = m_.position();
+  for (int i = 0; i < I_; ++i) d[i] = dist(p, gus[i]);
+}
+
+void PheromoneEnv::observe(VecF& s) const {
+  s.resize(state_dim());
+  for (int i = 0; i < I_; ++i) {
+    s(i) = m_.covered(i) ? 1.0f : 0.0f;     // b_{i,n}
+    s(I_ + i) = m_.served(i) ? 1.0f : 0.0f;  // c_{i,n}
+  }
+  const double D = m_.scenario().area_m;
+  s(2 * I_) = static_cast<float>(m_.position().x / D);
+  s(2 * I_ + 1) = static_cast<float>(m_.position().y / D);
+  s(2 * I_ + 2) = static_cast<float>(r_tanh(zeta_));
+}
+
+void PheromoneEnv::reset(VecF& state) {
+  m_.reset();  // slot 0 (the start) is evaluated: GUs under the start are served there
+  zeta_ = 0.0;
+  distances(d_prev_);
+  observe(state);
+}
+
+EnvStep PheromoneEnv::step(const VecF& a, VecF& next_state) {
+  EnvStep out;
+  out.slot = m_.step(heading(a(0)), speed_frac(a(1)));
+  distances(d_now_);
+  // Eq. (12) with the indicator of Eq. (13).
+  double z = zeta_ + out.slot.served_now * rw_.kappa_cov - rw_.kappa_dis;
+  if (rw_.rho != 0.0)
+    for (int i = 0; i < I_; ++i)
+      if (!m_.served(i) && d_now_[i] > rsv_ && d_now_[i] <= rrx_) z += rw_.rho * (d_prev_[i] - d_now_[i]);
+  if (out.slot.refused) z -= rw_.P_ob;
+  zeta_ = z;
+  d_prev_.swap(d_now_);
+  // Eq. (6).
+  double r = r_tanh(zeta_);
+  if (out.slot.complete) {
+    out.terminal = true;
+    if (m_.distance() > 0.0) r += 1.0 / m_.distance();
+  }
+  out.reward = static_cast<float>(r);
+  out.truncated = !out.terminal && m_.slots() >= step_cap_;
+  observe(next_state);
+  return out;
+}
+
+}  // namespace uavvlc::td3

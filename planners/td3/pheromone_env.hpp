@@ -1,0 +1,69 @@
+#pragma once
+// The TD3 environment of paper Sec. III on top of env/'s Mission (which alone
+// decides coverage and service): state, action mapping and the pheromone reward.
+//
+//  State s_n (2I + 3 floats): b_{i,n} (covered) and c_{i,n} (served) for every GU,
+//  the UAV position w_n / D, and the pheromone as r_tanh(zeta_n) (bounded in (-1, 1);
+//  zeta itself drifts without bound).
+//  Action a in [-1, 1]^2 (the actor's tanh): heading theta = pi (a_0 + 1) in [0, 2 pi]
+//  (0 and 2 pi are the same direction, the paper's (0, 2 pi]) and speed fraction
+//  v / v_max = (a_1 + 1) / 2 in [0, 1], fed to Mission::step. v_max never enters on
+//  its own: a slot moves v / v_max * d_max.
+//  Pheromone, Eq. (12): zeta_n = zeta_{n-1} + I_cov,n kappa_cov
+//        + sum_i delta(d_{i,n}) kappa^con_{i,n} - kappa_dis - P_ob [move refused],
+//  delta of Eq. (13): 1 iff service radius < d_{i,n} <= reception radius and c_{i,n} = 0,
+//  kappa^con_{i,n} = rho (d_{i,n-1} - d_{i,n}) (paper-notes: the sign that rewards
+//  approaching). Reward, Eq. (6): r_n = r_tanh(zeta_n) (+ r_dis = 1 / sum d_n in the
+//  slot that completes the mission), r_tanh(z) = 2 / (1 + exp(-z / (I kappa_cov))) - 1.
+//  The original reward (td3-plain) is rho = 0; "large extra reward" is a large rho.
+#include <vector>
+
+#include "env/mission.hpp"
+#include "planners/td3/mlp.hpp"
+
+namespace uavvlc::td3 {
+
+struct PheromoneReward {
+  double kappa_cov = 1.0;   // pheromone per GU served
+  double kappa_dis = 0.02;  // fixed pheromone loss per slot
+  double rho = 0.1;         // kappa_con scale per metre approached inside the reception annulus
+  double P_ob = 0.5;        // penalty of a move refused by the boundary rule
+};
+
+struct EnvStep {
+  float reward = 0.0f;
+  bool terminal = false;   // mission complete (does not bootstrap)
+  bool truncated = false;  // step cap reached (bootstraps)
+  SlotOutcome slot;
+};
+
+class PheromoneEnv {
+ public:
+  PheromoneEnv(const Scenario& s, const PheromoneReward& r, int step_cap);
+
+  int state_dim() const { return 2 * I_ + 3; }
+  static constexpr int action_dim() { return 2; }
+  static double heading(float a0);     // [-1, 1] -> [0, 2 pi]
+  static double speed_frac(float a1);  // [-1, 1] -> [0, 1]
+
+  void reset(VecF& state);  // Algorithm 1 line 4: s_0 and zeta_0 = 0
+  EnvStep step(const VecF& action, VecF& next_state);
+
+  const Mission& mission() const { return m_; }
+  double zeta() const { return zeta_; }
+  int steps() const { return m_.slots(); }
+  double r_tanh(double zeta) const;
+
+ private:
+  void observe(VecF& state) const;
+  void distances(std::vector<double>& d) const;
+
+  Mission m_;
+  PheromoneReward rw_;
+  int step_cap_, I_;
+  double rsv_, rrx_;  // service and reception radii
+  double zeta_ = 0.0;
+  std::vector<double> d_prev_, d_now_;
+};
+
+}  // namespace uavvlc::td3

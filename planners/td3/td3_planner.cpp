@@ -1,0 +1,281 @@
+// TD3-TDCTM (paper Sec. III, Algorithm 1): TD3 trained on the one scenario with the
+// pheromone-driven reward; the planned trajectory is the greedy roll-out of the
+// learned policy. Three registered variants share this code:
+//   td3        the pheromone reward with the "suitable" rho,
+//   td3-plain  the original reward (rho = 0: no kappa_con term),
+//   td3-large  the "large extra reward" rho.
+// The planner never scores itself: bench/ replays the roll-out.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "env/errors.hpp"
+#include "env/rng.hpp"
+#include "planners/planner.hpp"
+#include "planners/td3/pheromone_env.hpp"
+#include "planners/td3/td3_agent.hpp"
+
+namespace uavvlc {
+namespace {
+using namespace td3;
+
+// The rho values reported for Fig. 2(c): "suitable" and "large" (per metre approached).
+constexpr double kRhoSuitable = 0.1, kRhoLarge = 2.0;
+
+std::vector<int> parse_hidden(const std::string& text, const std::string& field) {
+  std::vector<int> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(item, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || v < 1 || v > 4096)
+      throw InputError(field + " = \"" + text + "\": must be comma-separated layer widths in [1, 4096], e.g. 64,64");
+    out.push_back(v);
+  }
+  if (out.empty() || out.size() > 8) throw InputError(field + " = \"" + text + "\": 1 to 8 hidden layers");
+  return out;
+}
+
+struct Rollout {
+  Path path;
+  int served = 0;
+  bool complete = false;
+  double distance_m = 0.0;
+  int slots = 0;
+};
+
+// Greedy roll-out of `actor` (no noise) until completion or the step cap.
+Rollout greedy_rollout(const Mlp& actor, PheromoneEnv& env) {
+  MlpWorkspace ws;
+  actor.prepare(ws, 1);
+  VecF s, s2;
+  env.reset(s);
+  Rollout r;
+  r.path.push_back(env.mission().position());
+  bool done = env.mission().complete();
+  while (!done) {
+    ws.act[0].col(0) = s;
+    const VecF a = actor.forward(ws).col(0);
+    const EnvStep st = env.step(a, s2);
+    r.path.push_back(env.mission().position());
+    s.swap(s2);
+    done = st.terminal || st.truncated;
+  }
+  r.served = env.mission().served_count();
+  r.complete = env.mission().complete();
+  r.distance_m = env.mission().distance();
+  r.slots = env.mission().slots();
+  return r;
+}
+
+// Better greedy result: more GUs served, then shorter.
+bool better(const Rollout& a, const Rollout& b) {
+  if (a.served != b.served) return a.served > b.served;
+  return a.distance_m < b.distance_m;
+}
+
+// Convergence rule (documented in the README): w = max(10, episodes / 20); MA_e is
+// the mean episode return over episodes e-w+1..e; the band is 5% of the range of MA
+// over the run; the convergence episode is the first e from which MA stays within the
+// band around its final value until the end. -1 when there are fewer than w episodes.
+int convergence_episode(const std::vector<double>& ret, int& window) {
+  const int n = static_cast<int>(ret.size());
+  window = std::max(10, n / 20);
+  if (n < window) return -1;
+  std::vector<double> ma(n, 0.0);
+  double acc = 0.0;
+  for (int e = 0; e < n; ++e) {
+    acc += ret[e];
+    if (e >= window) acc -= ret[e - window];
+    ma[e] = acc / std::min(e + 1, window);
+  }
+  const double lo = *std::min_element(ma.begin() + window - 1, ma.end());
+  const double hi = *std::max_element(ma.begin() + window - 1, ma.end());
+  const double band = 0.05 * (hi - lo), final_ma = ma[n - 1];
+  int e = n - 1;
+  while (e >= window - 1 && std::abs(ma[e] - final_ma) <= band) --e;
+  return e + 2;  // 1-based episode number of the first episode inside the band for good
+}
+
+class Td3Planner final : public Planner {
+ public:
+  Td3Planner(std::string name, double rho) : name_(std::move(name)), rho_(rho) {}
+  std::string name() const override { return name_; }
+
+  std::vector<ParamSpec> declared_params() const override {
+    const Td3Hyper h;
+    const PheromoneReward r;
+    return {
+        {"episodes", 300, 1, 1e6, {}, "training episodes N_max (paper: 8000)"},
+        {"step_cap", 500, 1, 1e6, {}, "slots per episode before truncation (bootstraps, not terminal)"},
+        {"hidden", "64,64", 0, 0, {}, "hidden layer widths of the actor and both critics"},
+        {"kappa_cov", r.kappa_cov, 1e-9, 1e9, {}, "pheromone per GU served, Eq. (12)"},
+        {"kappa_dis", r.kappa_dis, 0, 1e9, {}, "pheromone lost per slot, Eq. (12)"},
+        {"rho", rho_, 0, 1e9, {}, "kappa_con = rho (d_{i,n-1} - d_{i,n}) in the reception annulus, Eqs. (12)-(13)"},
+        {"P_ob", r.P_ob, 0, 1e9, {}, "pheromone penalty of a move refused at the area's boundary"},
+        {"expl_noise", 0.6, 0, 10, {}, "exploration noise std at episode 0 (paper: N(0, 0.36))"},
+        {"expl_decay", 0.999, 0, 1, {}, "per-episode decay of the exploration std (paper's sigma)"},
+        {"batch", h.batch, 1, 65536, {}, "mini-batch |B|"},
+        {"learning_starts", h.learning_starts, 0, 1e9, {}, "R_th: updates start once |R| > R_th"},
+        {"buffer_capacity", h.buffer_capacity, 1, 1e8, {}, "replay buffer transitions (ring)"},
+        {"lr", static_cast<double>(h.lr), 1e-9, 1, {}, "Adam learning rate (actor and critics)"},
+        {"gamma", static_cast<double>(h.gamma), 0, 1, {}, "discount"},
+        {"tau", static_cast<double>(h.tau), 0, 1, {}, "soft target update rate"},
+        {"policy_noise", static_cast<double>(h.policy_noise), 0, 10, {}, "target policy smoothing std"},
+        {"noise_clip", static_cast<double>(h.noise_clip), 0, 10, {}, "target policy smoothing clip"},
+        {"policy_delay", h.policy_delay, 1, 1000, {}, "critic updates per actor / target update"},
+        {"eval_every", 10, 1, 1e6, {}, "greedy evaluation every K episodes (learning curve)"},
+        {"select", "best", 0, 0, {"best", "final"},
+         "planned path: greedy roll-out of the best-evaluated policy snapshot, or of the final policy"},
+        {"progress", true, 0, 0, {}, "progress bar on stderr while training (only when stderr is a terminal)"},
+    };
+  }
+
+  PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    Td3Hyper h;
+    const auto hidden = parse_hidden(param<std::string>("hidden"), "planners." + name_ + ".hidden");
+    h.actor_hidden = h.critic_hidden = hidden;
+    h.batch = param<int>("batch");
+    h.learning_starts = param<int>("learning_starts");
+    h.buffer_capacity = param<int>("buffer_capacity");
+    h.lr = static_cast<float>(param<double>("lr"));
+    h.gamma = static_cast<float>(param<double>("gamma"));
+    h.tau = static_cast<float>(param<double>("tau"));
+    h.policy_noise = static_cast<float>(param<double>("policy_noise"));
+    h.noise_clip = static_cast<float>(param<double>("noise_clip"));
+    h.policy_delay = param<int>("policy_delay");
+    PheromoneReward rw;
+    rw.kappa_cov = param<double>("kappa_cov");
+    rw.kappa_dis = param<double>("kappa_dis");
+    rw.rho = param<double>("rho");
+    rw.P_ob = param<double>("P_ob");
+    const int episodes = param<int>("episodes"), step_cap = param<int>("step_cap");
+    const int eval_every = param<int>("eval_every");
+    const double noise0 = param<double>("expl_noise"), decay = param<double>("expl_decay");
+    const bool best_select = param<std::string>("select") == "best";
+    const bool bar = param<bool>("progress") && isatty(STDERR_FILENO);
+
+    PheromoneEnv env(sc, rw, step_cap), eval_env(sc, rw, step_cap);
+    Td3Agent agent(env.state_dim(), env.action_dim(), h, mix_seed(seed, 0xA6E));
+    Rng explore(mix_seed(seed, 0xE8));
+
+    nlohmann::json ep_return = nlohmann::json::array(), ep_len = nlohmann::json::array(),
+                   ep_served = nlohmann::json::array(), evals = nlohmann::json::array();
+    std::vector<double> returns;
+    Mlp best_actor = agent.actor();
+    Rollout best;
+    bool have_best = false, stopped = false;
+    int best_episode = 0, first_served_all = -1;
+    VecF s, s2, a(2);
+    int ep = 0;
+    for (; ep < episodes; ++ep) {
+      if (stop()) {
+        stopped = true;
+        break;
+      }
+      const double sigma = noise0 * std::pow(decay, ep);
+      env.reset(s);
+      double ret = 0.0;
+      bool done = env.mission().complete();
+      while (!done) {
+        // Algorithm 1 line 6: a_n = pi(s_n) + sigma eps, kept inside the action box.
+        const VecF& pi = agent.act(s);
+        for (int k = 0; k < 2; ++k)
+          a(k) = std::clamp(pi(k) + static_cast<float>(sigma * explore.normal()), -1.0f, 1.0f);
+        const EnvStep st = env.step(a, s2);
+        agent.remember(s, a, st.reward, s2, st.terminal);
+        if (agent.ready()) agent.update();
+        ret += st.reward;
+        s.swap(s2);
+        done = st.terminal || st.truncated;
+      }
+      returns.push_back(ret);
+      ep_return.push_back(ret);
+      ep_len.push_back(env.steps());
+      ep_served.push_back(env.mission().served_count());
+      if ((ep + 1) % eval_every == 0 || ep + 1 == episodes) {
+        const Rollout r = greedy_rollout(agent.actor(), eval_env);
+        evals.push_back({{"episode", ep + 1}, {"distance_m", r.distance_m}, {"served", r.served},
+                         {"complete", r.complete}});
+        if (r.complete && first_served_all < 0) first_served_all = ep + 1;
+        if (!have_best || better(r, best)) {
+          best = r;
+          best_actor = agent.actor();
+          best_episode = ep + 1;
+          have_best = true;
+        }
+      }
+      if (bar && ((ep + 1) % std::max(1, episodes / 100) == 0 || ep + 1 == episodes)) {
+        const int w = 30, filled = static_cast<int>(w * (ep + 1.0) / episodes);
+        std::fprintf(stderr, "\r%s I=%d [%.*s%*s] %d/%d ret %.2f served %d/%d best %d/%d %.0f m ", name_.c_str(),
+                     sc.gu_count(), filled, "##############################", w - filled, "", ep + 1, episodes, ret,
+                     env.mission().served_count(), sc.gu_count(), best.served, sc.gu_count(), best.distance_m);
+      }
+    }
+    if (bar) std::fprintf(stderr, "\n");
+    const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    const Rollout final_r = greedy_rollout(agent.actor(), eval_env);
+    if (!have_best || better(final_r, best)) {
+      best = final_r;
+      best_actor = agent.actor();
+      best_episode = ep;
+    }
+    const Rollout& chosen = best_select ? best : final_r;
+
+    PlanOutput out;
+    out.path = chosen.path;
+    out.status = stopped ? PlanStatus::timeout : chosen.complete ? PlanStatus::exact : PlanStatus::approximate;
+    int window = 0;
+    const int conv = convergence_episode(returns, window);
+    out.info = {
+        {"episodes_run", ep},
+        {"train_wall_s", train_s},
+        {"updates", agent.updates()},
+        {"transitions", agent.buffer().size()},
+        {"state_dim", env.state_dim()},
+        {"parameters", {{"actor", agent.actor().parameter_count()}, {"critic", agent.critic1().parameter_count()}}},
+        {"convergence_episode", conv},
+        {"convergence_rule",
+         "first episode from which the moving average (window " + std::to_string(window) +
+             " = max(10, episodes/20)) of the episode return stays within 5% of its range around its final value"},
+        {"first_greedy_served_all_episode", first_served_all},
+        {"selected", best_select ? "best" : "final"},
+        {"selected_episode", best_select ? best_episode : ep},
+        {"greedy_served", chosen.served},
+        {"greedy_complete", chosen.complete},
+        {"greedy_distance_m", chosen.distance_m},
+        {"final_policy", {{"served", final_r.served}, {"complete", final_r.complete}, {"distance_m", final_r.distance_m}}},
+        {"learning_curve",
+         {{"episode_return", ep_return},
+          {"episode_length", ep_len},
+          {"served", ep_served},
+          {"eval_every", eval_every},
+          {"greedy_eval", evals}}},
+    };
+    return out;
+  }
+
+ private:
+  std::string name_;
+  double rho_;
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> make_td3() { return std::make_unique<Td3Planner>("td3", kRhoSuitable); }
+std::unique_ptr<Planner> make_td3_plain() { return std::make_unique<Td3Planner>("td3-plain", 0.0); }
+std::unique_ptr<Planner> make_td3_large() { return std::make_unique<Td3Planner>("td3-large", kRhoLarge); }
+
+}  // namespace uavvlc

@@ -1,0 +1,64 @@
+// The td3 planners end to end on small budgets: the path starts at the start, the
+// replay agrees with what the planner reports, same seed same path, bad params named.
+#include <gtest/gtest.h>
+
+#include "env/channel.hpp"
+#include "env/errors.hpp"
+#include "env/mission.hpp"
+#include "planners/registry.hpp"
+
+using namespace uavvlc;
+
+namespace {
+nlohmann::json small_budget() {
+  return {{"episodes", 12}, {"step_cap", 150}, {"learning_starts", 300}, {"batch", 64}, {"hidden", "32,32"},
+          {"eval_every", 4}, {"progress", false}};
+}
+}  // namespace
+
+TEST(Td3Planner, ReplayAgreesAndSameSeedSamePath) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
+  for (const char* name : {"td3", "td3-plain", "td3-large"}) {
+    auto p = make_planner(name);
+    p->set_params(small_budget());
+    const auto a = p->solve(sc, 7, TerminationCondition());
+    const auto b = p->solve(sc, 7, TerminationCondition());
+    ASSERT_FALSE(a.path.empty());
+    EXPECT_EQ(a.path.front(), sc.start);
+    EXPECT_EQ(a.path, b.path) << name;
+    const auto r = replay(sc, a.path);
+    EXPECT_EQ(r.served_count, a.info.at("greedy_served").get<int>()) << name;
+    EXPECT_EQ(r.served_all, a.info.at("greedy_complete").get<bool>()) << name;
+    EXPECT_EQ(a.status == PlanStatus::exact, r.served_all);
+    const auto& lc = a.info.at("learning_curve");
+    EXPECT_EQ(lc.at("episode_return").size(), 12u);
+    EXPECT_EQ(lc.at("greedy_eval").size(), 3u);
+    EXPECT_GT(a.info.at("updates").get<int>(), 0);
+    EXPECT_GE(a.info.at("train_wall_s").get<double>(), 0.0);
+    EXPECT_TRUE(a.info.contains("convergence_episode"));
+  }
+}
+
+TEST(Td3Planner, VariantsDifferOnlyInRho) {
+  const double suitable = make_planner("td3")->params().at("rho").get<double>();
+  const double large = make_planner("td3-large")->params().at("rho").get<double>();
+  EXPECT_EQ(make_planner("td3-plain")->params().at("rho").get<double>(), 0.0);
+  EXPECT_GT(suitable, 0.0);
+  EXPECT_GT(large, 5 * suitable);
+}
+
+TEST(Td3Planner, BadParametersAreNamed) {
+  auto p = make_planner("td3");
+  EXPECT_THROW(p->set_params({{"episodes", 0}}), InputError);
+  EXPECT_THROW(p->set_params({{"select", "worst"}}), InputError);
+  p->set_params({{"hidden", "64,x"}, {"episodes", 1}, {"progress", false}});
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 3, ch.optimal_altitude(), 1);
+  try {
+    p->solve(sc, 1, TerminationCondition());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planners.td3.hidden"), std::string::npos);
+  }
+}
