@@ -51,7 +51,7 @@ nlohmann::json set_patch(const std::string& kv) {
 int run(int argc, char** argv) {
   CLI::App app{"bench_all: UAV-VLC trajectory planner benchmark (schema uavvlc.bench/1)"};
   std::string profile = "quick", preset_name, config_file, planners, gu_counts, altitudes, out = "bench.json";
-  int seeds = 0;
+  int seeds = 0, td3_episodes = 0;
   bool record_paths = false, quiet = false, list = false;
   std::vector<std::string> sets;
   app.add_option("--profile", profile, "sweep and budgets: quick (default, minutes) or paper (hours)");
@@ -63,6 +63,8 @@ int run(int argc, char** argv) {
   app.add_option("--seeds", seeds, "seeds 1..N");
   app.add_option("--out", out, "output JSON file (written atomically)");
   app.add_option("--set", sets, "override KEY=VALUE, e.g. env.C_th_bps_hz=10, planners.scan.margin=0.01");
+  app.add_option("--td3-episodes", td3_episodes, "training episodes of td3, td3-plain, td3-large (paper: 8000)")
+      ->check(CLI::Range(1, 1000000));
   app.add_flag("--record-paths", record_paths, "add each run's replayed path to the JSON");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--list-planners", list, "print the registered planners and their parameters, then exit");
@@ -99,6 +101,8 @@ int run(int argc, char** argv) {
   if (!altitudes.empty()) cfg.sweep.altitudes = parse_altitudes(altitudes);
   if (app.count("--seeds")) cfg.sweep.seeds = seeds;
   if (record_paths) cfg.record_paths = true;
+  if (app.count("--td3-episodes"))  // sugar for planners.<td3 variant>.episodes
+    for (const char* n : {"td3", "td3-plain", "td3-large"}) merge_config(cfg, {{"planners", {{n, {{"episodes", td3_episodes}}}}}});
   for (const auto& kv : sets) merge_config(cfg, set_patch(kv));
   finalize(cfg);
   check_writable(out);

@@ -46,11 +46,15 @@ nlohmann::json profile_json(const std::string& name) {
   // Profiles fix the sweep and budgets. "quick": minutes on 2 cores.
   // "paper": the paper's full sweep and budgets (Sec. IV), hours.
   if (name == "quick")
-    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
-                       {"seeds", 3}}}};
+    return {{"sweep", {{"planners", {"scan", "td3"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
+                       {"seeds", 3}}},
+            // td3: a small training budget (README: measured cost and success rate).
+            {"planners", {{"td3", {{"episodes", 100}}}}}};
   if (name == "paper")
-    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
-                       {"seeds", 10}}}};
+    return {{"sweep", {{"planners", {"scan", "td3", "td3-plain", "td3-large"}}, {"gu_counts", {10, 15, 20, 25, 30}},
+                       {"altitudes", {"opt"}}, {"seeds", 10}}},
+            // N_max = 8000 training episodes per scenario (Sec. IV), hours per run.
+            {"planners", {{"td3", {{"episodes", 8000}}}, {"td3-plain", {{"episodes", 8000}}}, {"td3-large", {{"episodes", 8000}}}}}};
   throw InputError("profile = \"" + name + "\" is unknown: must be one of paper, quick");
 }
 

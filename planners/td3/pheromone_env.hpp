@@ -27,7 +27,7 @@ struct PheromoneReward {
   double kappa_cov = 1.0;   // pheromone per GU served
   double kappa_dis = 0.02;  // fixed pheromone loss per slot
   double rho = 0.1;         // kappa_con scale per metre approached inside the reception annulus
-  double P_ob = 0.5;        // penalty of a move refused by the boundary rule
+  double P_ob = 0.05;       // penalty of a move refused by the boundary rule
 };
 
 struct EnvStep {

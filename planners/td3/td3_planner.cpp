@@ -117,7 +117,7 @@ class Td3Planner final : public Planner {
     const PheromoneReward r;
     return {
         {"episodes", 300, 1, 1e6, {}, "training episodes N_max (paper: 8000)"},
-        {"step_cap", 500, 1, 1e6, {}, "slots per episode before truncation (bootstraps, not terminal)"},
+        {"step_cap", 300, 1, 1e6, {}, "slots per episode before truncation (bootstraps, not terminal)"},
         {"hidden", "64,64", 0, 0, {}, "hidden layer widths of the actor and both critics"},
         {"kappa_cov", r.kappa_cov, 1e-9, 1e9, {}, "pheromone per GU served, Eq. (12)"},
         {"kappa_dis", r.kappa_dis, 0, 1e9, {}, "pheromone lost per slot, Eq. (12)"},
