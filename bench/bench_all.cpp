@@ -1,7 +1,13 @@
 // bench_all: sweeps planners x GU counts x altitudes x seeds, replays every path
 // in the mission simulator, writes one JSON file and prints the paper-style table.
-// Exit codes: 0 success, 2 bad input or infeasible physics, 1 internal failure.
+// Exit codes: 0 success, 2 bad input or infeasible physics, 130 interrupted (Ctrl-C:
+// the finished runs are written, "complete": false, usable with --resume),
+// 1 internal failure.
+//   bench_all [flags]             a sweep (or the cells of one --shard)
+//   bench_all merge OUT IN...     shard documents -> the unsharded document
+#include <cmath>
 #include <csignal>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <regex>
@@ -9,7 +15,10 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/lib/config.hpp"
+#include "bench/lib/merge.hpp"
+#include "bench/lib/ompl_log.hpp"
 #include "bench/lib/report.hpp"
+#include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
 #include "env/errors.hpp"
 #include "planners/registry.hpp"
@@ -17,16 +26,6 @@
 using namespace uavvlc;
 
 namespace {
-
-nlohmann::json read_json_file(const std::string& path, const std::string& flag) {
-  std::ifstream f(path);
-  if (!f) throw InputError(flag + " " + path + ": cannot be read");
-  try {
-    return nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(flag + " " + path + ": malformed JSON: " + e.what());
-  }
-}
 
 // --set KEY=VALUE, e.g. env.C_th_bps_hz=10 or planners.scan.margin=0.01.
 nlohmann::json set_patch(const std::string& kv) {
@@ -51,7 +50,9 @@ nlohmann::json set_patch(const std::string& kv) {
 int run(int argc, char** argv) {
   CLI::App app{"bench_all: UAV-VLC trajectory planner benchmark (schema uavvlc.bench/1)"};
   std::string profile = "quick", preset_name, config_file, planners, gu_counts, altitudes, out = "bench.json";
-  int seeds = 0;
+  std::string shard_text, resume_file, ompl_prefix;
+  int seeds = 0, threads = 1;
+  double checkpoint_s = 60.0;
   bool record_paths = false, quiet = false, list = false;
   std::vector<std::string> sets;
   app.add_option("--profile", profile, "sweep and budgets: quick (default, minutes) or paper (hours)");
@@ -66,6 +67,11 @@ int run(int argc, char** argv) {
   app.add_flag("--record-paths", record_paths, "add each run's replayed path to the JSON");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--list-planners", list, "print the registered planners and their parameters, then exit");
+  app.add_option("--threads", threads, "run N cells at once (results identical whatever N; default 1)");
+  app.add_option("--shard", shard_text, "K/N: run only the cells k with k % N == K-1 (combine with `merge`)");
+  app.add_option("--resume", resume_file, "skip the cells already in this (partial or shard) output of the same config");
+  app.add_option("--ompl-log", ompl_prefix, "also write OMPL benchmark logs PREFIX.I<I>.h<h>.log (one per experiment)");
+  app.add_option("--checkpoint", checkpoint_s, "write the finished runs to --out every S seconds while running (0: off)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,7 +91,7 @@ int run(int argc, char** argv) {
   // Precedence: profile < --config file < command-line flags.
   BenchConfig cfg;
   if (!config_file.empty()) {
-    const auto file = read_json_file(config_file, "--config");
+    const auto file = read_json_file(config_file, "--config");  // bench/lib/runner.hpp
     if (file.contains("profile") && file["profile"].is_string() && app.count("--profile") == 0)
       profile = file["profile"].get<std::string>();
   }
@@ -101,38 +107,83 @@ int run(int argc, char** argv) {
   if (record_paths) cfg.record_paths = true;
   for (const auto& kv : sets) merge_config(cfg, set_patch(kv));
   finalize(cfg);
+  if (threads < 1 || threads > 1024) throw InputError("--threads " + std::to_string(threads) + ": must be in [1, 1024]");
+  if (!std::isfinite(checkpoint_s) || checkpoint_s < 0)
+    throw InputError("--checkpoint: must be a number of seconds >= 0");
+  const ShardSpec shard = shard_text.empty() ? ShardSpec{} : parse_shard(shard_text);
   check_writable(out);
+  if (!ompl_prefix.empty()) check_writable(ompl_prefix + ".log", "--ompl-log");
 
   // Physics first: every altitude must serve before any planner runs.
   const Channel ch(cfg.env);
   const auto alts = resolve_altitudes(cfg, ch);
   const auto cells = make_cells(cfg, alts);
 
-  nlohmann::json runs = nlohmann::json::array();
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    if (TerminationCondition::interrupt_flag()) {
-      std::cerr << "bench_all: interrupted after " << k << " of " << cells.size() << " runs; nothing written\n";
-      return 130;
-    }
-    const RunRecord r = run_cell(cfg, ch, cells[k]);
-    if (!quiet)
-      std::cerr << "[" << (k + 1) << "/" << cells.size() << "] " << r.cell.planner << " I=" << r.cell.gu_count
-                << " h=" << r.cell.altitude_m << " seed=" << r.cell.seed << ": " << r.replay.distance_m << " m, served "
-                << r.replay.served_count << "/" << r.cell.gu_count << ", " << r.plan_time_s << " s\n";
-    runs.push_back(to_json(r, cfg.record_paths));
+  Results results(cells.size());
+  if (!resume_file.empty()) {
+    const auto probe = sweep_document(cfg, ch, alts, cells, shard, results);  // this sweep's config
+    load_resume(resume_file, probe.at("config"), cells, shard, results);
   }
-  const auto doc = make_document(cfg, ch, alts, runs);
+  RunnerOptions opt;
+  opt.threads = threads;
+  opt.checkpoint_s = checkpoint_s;
+  opt.quiet = quiet;
+  const bool complete = run_cells(cfg, ch, cells, shard, opt, results, [&](const Results& snapshot) {
+    write_file_atomic(out, sweep_document(cfg, ch, alts, cells, shard, snapshot).dump(1) + "\n");
+  });
+  const auto doc = sweep_document(cfg, ch, alts, cells, shard, results);
   write_file_atomic(out, doc.dump(1) + "\n");
+  if (!complete) {
+    const auto& n = doc.at("cells");
+    std::cerr << "bench_all: interrupted: wrote " << n.at("finished") << " of " << n.at("selected")
+              << " runs to " << out << " (\"complete\": false); finish with --resume " << out << "\n";
+    return kExitInterrupted;
+  }
+  if (!ompl_prefix.empty())
+    for (const auto& f : write_ompl_logs(doc, ompl_prefix))
+      if (!quiet) std::cerr << "bench_all: wrote " << f << "\n";
   std::cout << paper_table(doc.at("summary"));
   if (!quiet) std::cerr << "bench_all: wrote " << out << "\n";
+  return 0;
+}
+
+// bench_all merge [--ompl-log PREFIX] OUT IN...
+int run_merge(int argc, char** argv) {
+  CLI::App app{"bench_all merge: combines the shard documents of one sweep into the unsharded document"};
+  std::string out, ompl_prefix;
+  std::vector<std::string> inputs;
+  bool quiet = false;
+  app.add_option("OUT", out, "merged document (written atomically)")->required();
+  app.add_option("IN", inputs, "shard documents (--shard 1/N .. N/N), any order")->required();
+  app.add_option("--ompl-log", ompl_prefix, "also write OMPL benchmark logs PREFIX.I<I>.h<h>.log");
+  app.add_flag("--quiet", quiet, "no table on stdout");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  check_writable(out);
+  if (!ompl_prefix.empty()) check_writable(ompl_prefix + ".log", "--ompl-log");
+  std::vector<nlohmann::json> docs;
+  for (const auto& f : inputs) docs.push_back(read_json_file(f, "merge IN"));
+  const auto doc = merge_documents(docs, inputs);
+  write_file_atomic(out, doc.dump(1) + "\n");
+  if (!ompl_prefix.empty()) write_ompl_logs(doc, ompl_prefix);
+  if (!quiet) std::cout << paper_table(doc.at("summary"));
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::signal(SIGINT, [](int) { TerminationCondition::interrupt_flag() = true; });
+  // Ctrl-C: finish cleanly (planners see stop()); a second Ctrl-C kills as usual.
+  std::signal(SIGINT, [](int) {
+    TerminationCondition::interrupt_flag() = true;
+    std::signal(SIGINT, SIG_DFL);
+  });
   try {
+    if (argc > 1 && std::strcmp(argv[1], "merge") == 0) return run_merge(argc - 1, argv + 1);
     return run(argc, argv);
   } catch (const InputError& e) {
     std::cerr << "bench_all: error: " << e.what() << "\n";

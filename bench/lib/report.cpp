@@ -138,33 +138,33 @@ std::string paper_table(const nlohmann::json& summary) {
   return o.str();
 }
 
-void check_writable(const std::string& path) {
+void check_writable(const std::string& path, const std::string& flag) {
   namespace fs = std::filesystem;
   const fs::path p(path);
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError("--out " + path + ": the folder " + dir.string() + " does not exist");
-  if (fs::is_directory(p, ec)) throw InputError("--out " + path + ": is a folder, not a file");
-  if (access(dir.c_str(), W_OK) != 0) throw InputError("--out " + path + ": the folder is not writable");
+    throw InputError(flag + " " + path + ": the folder " + dir.string() + " does not exist");
+  if (fs::is_directory(p, ec)) throw InputError(flag + " " + path + ": is a folder, not a file");
+  if (access(dir.c_str(), W_OK) != 0) throw InputError(flag + " " + path + ": the folder is not writable");
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  check_writable(path);
+void write_file_atomic(const std::string& path, const std::string& content, const std::string& flag) {
+  check_writable(path, flag);
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError("cannot write " + tmp);
+    if (!f) throw InputError(flag + " " + path + ": cannot write " + tmp);
     f << content;
     f.flush();
     if (!f) {
       std::remove(tmp.c_str());
-      throw InputError("cannot write " + tmp);
+      throw InputError(flag + " " + path + ": cannot write " + tmp);
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
-    throw InputError("cannot rename " + tmp + " to " + path);
+    throw InputError(flag + " " + path + ": cannot rename " + tmp + " to " + path);
   }
 }
 

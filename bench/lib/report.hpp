@@ -24,8 +24,9 @@ nlohmann::json make_document(const BenchConfig& c, const Channel& ch, const std:
 std::string paper_table(const nlohmann::json& summary);
 
 // Writes atomically: FILE.tmp.<pid>, then rename. Throws InputError on failure.
-void write_file_atomic(const std::string& path, const std::string& content);
+// `flag` names the option the path came from in messages.
+void write_file_atomic(const std::string& path, const std::string& content, const std::string& flag = "--out");
 // Fails early (InputError) when `path` could not be written later.
-void check_writable(const std::string& path);
+void check_writable(const std::string& path, const std::string& flag = "--out");
 
 }  // namespace uavvlc

@@ -1,0 +1,79 @@
+#include "bench/lib/merge.hpp"
+
+#include <iostream>
+#include <map>
+
+#include "bench/lib/config.hpp"
+#include "bench/lib/report.hpp"
+#include "bench/lib/runner.hpp"
+#include "bench/lib/sweep.hpp"
+#include "env/channel.hpp"
+#include "env/errors.hpp"
+
+namespace uavvlc {
+
+nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names) {
+  if (docs.empty()) throw InputError("merge: needs at least one shard document");
+  std::map<int, std::string> seen;  // shard index -> file
+  int count = 0;
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    const auto& d = docs[i];
+    const std::string& n = names[i];
+    if (!d.is_object() || d.value("schema", "") != kSchema || !d.contains("config") || !d["config"].is_object() ||
+        !d.contains("runs") || !d["runs"].is_array())
+      throw InputError("merge: " + n + " is not a bench_all document (schema " + std::string(kSchema) + ")");
+    if (!d.contains("complete") || d["complete"] != true)
+      throw InputError("merge: " + n + " is incomplete (interrupted): finish it first with --resume " + n);
+    if (comparable_config(d["config"]) != comparable_config(docs[0]["config"]))
+      throw InputError("merge: " + n + " has a different config from " + names[0] + ": not shards of one sweep");
+    const auto& s = d.contains("shard") ? d["shard"] : nlohmann::json();
+    const int k = s.is_object() ? s.value("index", 0) : 1, c = s.is_object() ? s.value("count", 0) : 1;
+    if (c < 1 || k < 1 || k > c) throw InputError("merge: " + n + ": shard must be {index K, count N}, 1 <= K <= N");
+    if (i == 0) count = c;
+    if (c != count)
+      throw InputError("merge: " + n + " is shard " + std::to_string(k) + "/" + std::to_string(c) + " but " + names[0] +
+                       " is of " + std::to_string(count) + " shards");
+    if (seen.count(k))
+      throw InputError("merge: " + n + " and " + seen[k] + " are both shard " + std::to_string(k) + "/" +
+                       std::to_string(c));
+    seen[k] = n;
+  }
+  for (int k = 1; k <= count; ++k)
+    if (!seen.count(k))
+      throw InputError("merge: shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
+
+  // Rebuild the sweep from the shared config, exactly as bench_all --config does.
+  BenchConfig cfg;
+  merge_config(cfg, docs[0]["config"]);
+  finalize(cfg);
+  const Channel ch(cfg.env);
+  const auto alts = resolve_altitudes(cfg, ch);
+  const auto cells = make_cells(cfg, alts);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t k = 0; k < cells.size(); ++k) index[cell_key(cells[k])] = k;
+
+  Results results(cells.size());
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    const auto& runs = docs[i]["runs"];
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const std::string w = "merge: " + names[i] + ": runs[" + std::to_string(r) + "]";
+      const auto it = index.find(run_key(runs[r], w));
+      if (it == index.end()) throw InputError(w + " is not a cell of the sweep its config describes");
+      if (results[it->second]) throw InputError(w + " repeats a run already given by another shard");
+      results[it->second] = runs[r];
+    }
+  }
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (!results[k]) throw InputError("merge: cell " + cell_key(cells[k]) + " is in no shard");
+
+  nlohmann::json doc = sweep_document(cfg, ch, alts, cells, ShardSpec{}, results);
+  // The shards' build, not the merging binary's: the numbers come from there.
+  if (docs[0]["config"].contains("build")) doc["config"]["build"] = docs[0]["config"]["build"];
+  for (std::size_t i = 1; i < docs.size(); ++i)
+    if (docs[i]["config"].value("build", nlohmann::json()) != docs[0]["config"].value("build", nlohmann::json()))
+      std::cerr << "bench_all merge: warning: " << names[i] << " was built differently from " << names[0]
+                << " (config.build); the merged config.build is " << names[0] << "'s\n";
+  return doc;
+}
+
+}  // namespace uavvlc

@@ -1,0 +1,199 @@
+#include "bench/lib/ompl_log.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bench/lib/report.hpp"
+#include "env/errors.hpp"
+
+namespace uavvlc {
+namespace {
+
+// The order of PlanStatus (planners/planner.hpp): the ENUM values of `status`.
+const std::vector<std::string> kStatus = {"exact", "approximate", "timeout", "failed"};
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";  // the script stores an empty field as NULL
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string field(const nlohmann::json& v) {
+  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return num(v.get<double>());
+  return "";  // null or absent
+}
+
+// OMPL's property types: the last token of "name TYPE".
+std::string ompl_type(const nlohmann::json& v) {
+  if (v.is_boolean()) return "BOOLEAN";
+  if (v.is_number_integer()) return "INTEGER";
+  if (v.is_number()) return "REAL";
+  return "VARCHAR(128)";
+}
+
+// One property column: its OMPL name and how a run provides it.
+struct Column {
+  std::string decl;  // "solution length REAL"
+  std::function<std::string(const nlohmann::json&)> value;
+};
+
+std::vector<Column> columns(bool with_gap, bool with_lower_bound) {
+  auto key = [](const char* k) {
+    return [k](const nlohmann::json& r) { return r.contains(k) ? field(r[k]) : std::string(); };
+  };
+  std::vector<Column> c = {
+      {"time REAL", key("plan_time_s")},
+      {"solved BOOLEAN", key("served_all")},
+      {"solution length REAL", key("distance_m")},
+      {"status ENUM",
+       [](const nlohmann::json& r) {
+         const std::string s = r.value("status", "");
+         for (std::size_t i = 0; i < kStatus.size(); ++i)
+           if (kStatus[i] == s) return std::to_string(i);
+         return std::string();
+       }},
+      {"seed INTEGER", key("seed")},
+      {"served count INTEGER", key("served_count")},
+      {"slots INTEGER", key("slots")},
+      {"path length REAL", key("path_length_m")},
+      {"refused moves INTEGER", key("refused_moves")},
+      {"max slot length REAL", key("max_slot_m")},
+  };
+  if (with_gap) c.push_back({"gap REAL", key("gap")});
+  if (with_lower_bound) c.push_back({"lower bound REAL", key("lower_bound_m")});
+  return c;
+}
+
+std::string hostname() {
+  char b[256] = {0};
+  if (gethostname(b, sizeof b - 1) != 0 || b[0] == 0) return "unknown";
+  std::string h = b;
+  for (auto& ch : h)
+    if (ch == ' ') ch = '_';
+  return h;
+}
+
+std::string now_text() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char b[64];
+  std::strftime(b, sizeof b, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  return b;
+}
+
+std::string altitude_text(double h) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", h);
+  return b;
+}
+
+}  // namespace
+
+std::vector<OmplExperiment> ompl_logs(const nlohmann::json& doc, const std::string& prefix) {
+  const auto& config = doc.at("config");
+  const auto& runs = doc.at("runs");
+  std::vector<std::string> planner_order = config.at("sweep").at("planners").get<std::vector<std::string>>();
+
+  // Experiments in the order their first run appears.
+  std::vector<std::pair<int, double>> exps;
+  std::map<std::pair<int, double>, std::vector<const nlohmann::json*>> by_exp;
+  for (const auto& r : runs) {
+    const std::pair<int, double> e{r.at("gu_count").get<int>(), r.at("altitude_m").get<double>()};
+    if (!by_exp.count(e)) exps.push_back(e);
+    by_exp[e].push_back(&r);
+  }
+
+  const std::string host = hostname(), date = now_text();
+  std::set<std::string> used;
+  std::vector<OmplExperiment> out;
+  for (const auto& e : exps) {
+    const auto& rs = by_exp[e];
+    std::map<std::string, std::vector<const nlohmann::json*>> by_planner;
+    double total = 0;
+    for (const auto* r : rs) {
+      by_planner[r->at("planner").get<std::string>()].push_back(r);
+      if (r->contains("plan_time_s") && (*r)["plan_time_s"].is_number()) total += (*r)["plan_time_s"].get<double>();
+    }
+    std::size_t per_planner = 0;
+    for (const auto& [p, v] : by_planner) per_planner = std::max(per_planner, v.size());
+
+    const std::string name = "uavvlc_I" + std::to_string(e.first) + "_h" + altitude_text(e.second);
+    std::ostringstream o;
+    o << "uavvlc version " << kSchema << "\n";
+    o << "Experiment " << name << "\n";
+    o << "3 experiment properties\n";
+    o << "gu_count INTEGER = " << e.first << "\n";
+    o << "altitude_m REAL = " << num(e.second) << "\n";
+    o << "seeds INTEGER = " << config.at("sweep").value("seeds", 0) << "\n";
+    o << "Running on " << host << "\n";
+    o << "Starting at " << date << "\n";
+    // The setup: the full bench config, enough to rerun the experiment with --config.
+    o << "<<<|\n" << config.dump(1) << "\n|>>>\n";
+    o << "<<<|\n" << (config.contains("build") ? config["build"].dump() : std::string("{}")) << "\n|>>>\n";
+    o << "0 is the random seed\n";  // seeds are per run (the `seed` property)
+    o << "0 seconds per run\n";     // planners stop on iteration budgets, not on a time limit
+    o << "0 MB per run\n";
+    o << per_planner << " runs per planner\n";
+    o << num(total) << " seconds spent to collect the data\n";
+    o << "1 enum types\n";
+    o << "status";
+    for (const auto& s : kStatus) o << "|" << s;
+    o << "\n";
+
+    std::vector<std::string> planners;
+    for (const auto& p : planner_order)
+      if (by_planner.count(p)) planners.push_back(p);
+    for (const auto& [p, v] : by_planner)
+      if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
+    o << planners.size() << " planners\n";
+    for (const auto& p : planners) {
+      const auto& prs = by_planner[p];
+      o << p << "\n";
+      const auto params = config.contains("planners") && config["planners"].contains(p) ? config["planners"][p]
+                                                                                         : nlohmann::json::object();
+      o << params.size() << " common properties\n";
+      for (const auto& [k, v] : params.items())
+        o << k << " " << ompl_type(v) << " = " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
+      bool gap = false, lb = false;
+      for (const auto* r : prs) {
+        gap = gap || r->contains("gap");
+        lb = lb || r->contains("lower_bound_m");
+      }
+      const auto cols = columns(gap, lb);
+      o << cols.size() << " properties for each run\n";
+      for (const auto& c : cols) o << c.decl << "\n";
+      o << prs.size() << " runs\n";
+      for (const auto* r : prs) {
+        for (const auto& c : cols) o << c.value(*r) << "; ";
+        o << "\n";
+      }
+      o << ".\n";
+    }
+    std::string file = prefix + ".I" + std::to_string(e.first) + ".h" + altitude_text(e.second);
+    if (used.count(file)) file += "." + std::to_string(out.size());
+    used.insert(file);
+    out.push_back({file + ".log", o.str()});
+  }
+  return out;
+}
+
+std::vector<std::string> write_ompl_logs(const nlohmann::json& doc, const std::string& prefix) {
+  std::vector<std::string> files;
+  for (const auto& e : ompl_logs(doc, prefix)) {
+    write_file_atomic(e.file, e.text, "--ompl-log");
+    files.push_back(e.file);
+  }
+  return files;
+}
+
+}  // namespace uavvlc
