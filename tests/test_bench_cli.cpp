@@ -70,14 +70,21 @@ TEST_P(BenchAllBadInput, ExitsTwoNamingTheFieldAndWritesNothing) {
   write_text(dir / "unknown.json", R"({"env": {"bogus": 1}})");
   write_text(dir / "wrongtype.json", R"({"sweep": {"seeds": "three"}})");
   write_text(dir / "topkey.json", R"({"sweeps": {}})");
+  write_text(dir / "nan.json", R"({"env": {"C_th_bps_hz": NaN}})");
+  write_text(dir / "huge.json", R"({"env": {"C_th_bps_hz": 1e999}})");
+  write_text(dir / "otherconfig.json", R"({"schema": "uavvlc.bench/1", "config": {}, "runs": []})");
+  write_text(dir / "badrun.json", R"({"schema": "uavvlc.bench/1", "complete": true, "config": {}, "runs": [1]})");
+  fs::create_directories(dir / "afolder");
+  const auto fixtures = std::distance(fs::directory_iterator(dir), fs::directory_iterator{});
   std::string args = GetParam().args;
   for (std::string::size_type p; (p = args.find("DIR")) != std::string::npos;) args.replace(p, 3, dir.string());
-  if (args.find("--out") == std::string::npos) args += " --out " + out.string();
+  const bool merge = args.rfind("merge", 0) == 0;
+  if (!merge && args.find("--out") == std::string::npos) args += " --out " + out.string();
   const auto r = run_bench_all(args + " --quiet");
   EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
   EXPECT_NE(r.output.find(GetParam().must_mention), std::string::npos) << args << "\n" << r.output;
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 4);  // no temp files left
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), fixtures);  // no temp files left
   fs::remove_all(dir);
 }
 
@@ -104,7 +111,40 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--config DIR/topkey.json", "config.sweeps"},
                       BadInput{"--config DIR/missing.json", "cannot be read"},
                       BadInput{"--out DIR/nofolder/x.json", "does not exist"},
-                      BadInput{"--bogus-flag", "bogus"}),
+                      BadInput{"--bogus-flag", "bogus"},
+                      // Sweep orchestration (issue 7) and more of the configuration parser.
+                      BadInput{"--config DIR/nan.json", "malformed JSON"},
+                      BadInput{"--config DIR/huge.json", "malformed JSON"},
+                      BadInput{"--set env.C_th_bps_hz=NaN", "env.C_th_bps_hz has the wrong type"},
+                      BadInput{"--set env.C_th_bps_hz=1e999", "env.C_th_bps_hz has the wrong type"},
+                      BadInput{"--set env.d_max_m=0", "env.d_max_m"},
+                      BadInput{"--set env.K_up=1.5", "env.K_up"},
+                      BadInput{"--gu-counts -3", "gu_counts"},
+                      BadInput{"--set 'sweep.gu_counts=[10,\"x\"]'", "config.sweep.gu_counts: entries must be integers"},
+                      BadInput{"--set sweep.seeds=1.5", "config.sweep.seeds"},
+                      BadInput{"--altitudes 0", "sweep.altitudes"},
+                      BadInput{"--altitudes -5", "sweep.altitudes"},
+                      BadInput{"--set 'sweep.altitudes=[]'", "config.sweep.altitudes must be a non-empty array"},
+                      BadInput{"--set 'sweep.planners=[\"nope\"]'", "planner \"nope\" is unknown"},
+                      BadInput{"--shard 0/2", "--shard"},
+                      BadInput{"--shard 3/2", "--shard"},
+                      BadInput{"--shard 1/0", "--shard"},
+                      BadInput{"--shard half", "--shard"},
+                      BadInput{"--threads 0", "--threads"},
+                      BadInput{"--threads -2", "--threads"},
+                      BadInput{"--checkpoint -1", "--checkpoint"},
+                      BadInput{"--resume DIR/missing.json", "--resume"},
+                      BadInput{"--resume DIR/malformed.json", "malformed JSON"},
+                      BadInput{"--resume DIR/unknown.json", "not a bench_all document"},
+                      BadInput{"--resume DIR/otherconfig.json", "config differs"},
+                      BadInput{"--out DIR/afolder", "is a folder"},
+                      BadInput{"--out /proc/uavvlc_bench.json", "cannot be written"},
+                      BadInput{"--ompl-log DIR/nofolder/x", "--ompl-log"},
+                      BadInput{"merge DIR/out.json DIR/missing.json", "cannot be read"},
+                      BadInput{"merge DIR/out.json DIR/unknown.json", "not a bench_all document"},
+                      BadInput{"merge DIR/out.json DIR/badrun.json", "runs[0]"},
+                      BadInput{"merge DIR/out.json", "IN is required"},
+                      BadInput{"merge DIR/nofolder/out.json DIR/unknown.json", "does not exist"}),
     [](const ::testing::TestParamInfo<BadInput>& info) {
       std::string n;
       for (const char* c = info.param.args; *c; ++c) n += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';

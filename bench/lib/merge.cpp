@@ -38,6 +38,9 @@ nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const st
                        std::to_string(c));
     seen[k] = n;
   }
+  for (std::size_t i = 0; i < docs.size(); ++i)  // every run names its cell
+    for (std::size_t r = 0; r < docs[i]["runs"].size(); ++r)
+      run_key(docs[i]["runs"][r], "merge: " + names[i] + ": runs[" + std::to_string(r) + "]");
   for (int k = 1; k <= count; ++k)
     if (!seen.count(k))
       throw InputError("merge: shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");

@@ -147,6 +147,13 @@ void check_writable(const std::string& path, const std::string& flag) {
     throw InputError(flag + " " + path + ": the folder " + dir.string() + " does not exist");
   if (fs::is_directory(p, ec)) throw InputError(flag + " " + path + ": is a folder, not a file");
   if (access(dir.c_str(), W_OK) != 0) throw InputError(flag + " " + path + ": the folder is not writable");
+  // access() says yes to root everywhere: try for real with the temp name the write will use.
+  const std::string probe = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream f(probe, std::ios::binary | std::ios::app);
+    if (!f) throw InputError(flag + " " + path + ": cannot be written (cannot create " + probe + ")");
+  }
+  std::remove(probe.c_str());
 }
 
 void write_file_atomic(const std::string& path, const std::string& content, const std::string& flag) {

@@ -82,7 +82,7 @@ nlohmann::json read_json_file(const std::string& path, const std::string& flag) 
   if (!f) throw InputError(flag + " " + path + ": cannot be read");
   try {
     return nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError(flag + " " + path + ": malformed JSON: " + e.what());
   }
 }
