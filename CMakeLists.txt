@@ -12,9 +12,17 @@ option(UAVVLC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 if(UAVVLC_NATIVE)
   add_compile_options(-march=native)
 endif()
-if(UAVVLC_SANITIZE)
+option(UAVVLC_FUZZ "Build the libFuzzer targets fuzz/*.cpp (needs clang: CXX=clang++)" OFF)
+if(UAVVLC_SANITIZE OR UAVVLC_FUZZ)
+  # -fno-sanitize-recover: a UBSan finding fails the test instead of only printing.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(UAVVLC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "UAVVLC_FUZZ needs clang (libFuzzer): CXX=clang++ cmake -DUAVVLC_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation everywhere
 endif()
 add_compile_options(-Wall -Wextra)
 
@@ -77,3 +85,15 @@ target_compile_definitions(unit_tests PRIVATE
 add_dependencies(unit_tests bench_all)
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# fuzz/: one libFuzzer binary per fuzz/*.cpp (fuzz/targets.hpp holds the bodies; the
+# corpus in fuzz/corpus/ is also replayed by tests/test_sweep_fuzz_corpus.cpp).
+if(UAVVLC_FUZZ)
+  file(GLOB UAVVLC_FUZZ_SRC CONFIGURE_DEPENDS fuzz/*.cpp)
+  foreach(src ${UAVVLC_FUZZ_SRC})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE uavvlc_bench)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

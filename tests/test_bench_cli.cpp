@@ -122,6 +122,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--gu-counts -3", "gu_counts"},
                       BadInput{"--set 'sweep.gu_counts=[10,\"x\"]'", "config.sweep.gu_counts: entries must be integers"},
                       BadInput{"--set sweep.seeds=1.5", "config.sweep.seeds"},
+                      BadInput{"--set sweep.seeds=4294967299", "config.sweep.seeds"},
+                      BadInput{"--set 'sweep.gu_counts=[4294967306]'", "config.sweep.gu_counts"},
                       BadInput{"--altitudes 0", "sweep.altitudes"},
                       BadInput{"--altitudes -5", "sweep.altitudes"},
                       BadInput{"--set 'sweep.altitudes=[]'", "config.sweep.altitudes must be a non-empty array"},

@@ -1,6 +1,7 @@
 #include "bench/lib/config.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "env/errors.hpp"
@@ -135,7 +136,9 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
           if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.gu_counts must be a non-empty array");
           c.sweep.gu_counts.clear();
           for (const auto& n : sv) {
-            if (!n.is_number_integer())
+            // Range-checked as 64-bit first: 4294967306 must not wrap to 10.
+            if (!n.is_number_integer() || n.get<std::int64_t>() < 1 || n.get<std::int64_t>() > kMaxGuCount ||
+                (n.is_number_unsigned() && n.get<std::uint64_t>() > static_cast<std::uint64_t>(kMaxGuCount)))
               throw InputError("config.sweep.gu_counts: entries must be integers in [1, " +
                                std::to_string(kMaxGuCount) + "]");
             c.sweep.gu_counts.push_back(n.get<int>());
@@ -145,7 +148,9 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
           for (const auto& a : sv) check_altitude_entry(a);
           c.sweep.altitudes = sv.get<std::vector<nlohmann::json>>();
         } else if (sk == "seeds") {
-          if (!sv.is_number_integer()) throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
+          if (!sv.is_number_integer() || sv.get<std::int64_t>() < 1 || sv.get<std::int64_t>() > 100000 ||
+              (sv.is_number_unsigned() && sv.get<std::uint64_t>() > 100000u))
+            throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
           c.sweep.seeds = sv.get<int>();
         } else if (sk == "altitudes_m") {
           // informational (the resolved altitudes), ignored on input
