@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <thread>
 
 #include "bench/lib/ompl_log.hpp"
@@ -133,22 +134,26 @@ TEST(SweepRunner, TwoShardsThroughGnuParallel) {
   fs::remove_all(dir);
 }
 
-// Starts bench_all, sends it SIGINT once it has run a while, and returns its exit code.
-static int run_and_interrupt(const std::string& args, const fs::path& out, const fs::path& log) {
-  const std::string cmd = std::string(UAVVLC_BENCH_ALL) + " " + args + " --out " + out.string() + " > " +
-                          log.string() + " 2>&1";
+// Starts bench_all, waits until `ready` holds (or ~10 s), sends it `sig`, returns its exit
+// code (-signal when killed by it).
+static int run_and_signal(const std::string& args, const fs::path& out, const fs::path& log, int sig,
+                          const std::function<bool()>& ready) {
   // exec: the shell becomes bench_all, so the signal goes to bench_all itself.
-  const std::string sh = "exec " + cmd;
+  const std::string sh = "exec " + std::string(UAVVLC_BENCH_ALL) + " " + args + " --out " + out.string() + " > " +
+                         log.string() + " 2>&1";
   const char* argv[] = {"/bin/sh", "-c", sh.c_str(), nullptr};
   pid_t pid = 0;
-  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return -1;
-  // Wait for the first progress lines, then Ctrl-C.
-  for (int i = 0; i < 2000 && slurp(log).find("[50/") == std::string::npos; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(pid, SIGINT);
+  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return -1000;
+  for (int i = 0; i < 2000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, sig);
   int st = 0;
   waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? -WTERMSIG(st) : -1000;
+}
+
+static int run_and_interrupt(const std::string& args, const fs::path& out, const fs::path& log) {
+  // Ctrl-C once the first progress lines are out.
+  return run_and_signal(args, out, log, SIGINT, [&] { return slurp(log).find("[50/") != std::string::npos; });
 }
 
 TEST(SweepRunner, InterruptedRunResumesToTheSameResult) {
@@ -267,4 +272,22 @@ TEST(SweepRunner, OmplLogHasGapColumnWhenRunsCarryIt) {
                         "gap REAL\n", "lower bound REAL\n", "status ENUM\n", "status|exact|approximate|timeout|failed\n",
                         "k INTEGER = 1\n", "1 planners\np\n", "0.25; 1; 10.5; 0; 1; "})
     EXPECT_NE(t.find(s), std::string::npos) << s << "\n" << t;
+}
+
+TEST(SweepRunner, KilledRunLeavesAValidCheckpointToResume) {
+  const auto dir = temp_dir("kill");
+  const std::string sweep = "--planners scan --gu-counts 30 --seeds 20000 --quiet";
+  const auto out = dir / "ck.json";
+  // kill -9 (no chance to clean up) right after the first checkpoint landed.
+  const int code = run_and_signal(sweep + " --checkpoint 0.05", out, dir / "log.txt", SIGKILL,
+                                  [&] { return fs::exists(out); });
+  ASSERT_EQ(code, -SIGKILL) << slurp(dir / "log.txt");
+  const auto ck = read_json(out);  // atomic writes: always a whole document
+  EXPECT_EQ(ck["complete"], false);
+  EXPECT_LT(ck["runs"].size(), 20000u);
+  const auto r = run_bench_all(sweep + " --resume " + out.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(run_bench_all(sweep + " --out " + (dir / "full.json").string()).code, 0);
+  EXPECT_EQ(strip_timings(read_json(out)["runs"]).dump(), strip_timings(read_json(dir / "full.json")["runs"]).dump());
+  fs::remove_all(dir);
 }

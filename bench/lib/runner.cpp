@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -78,6 +79,8 @@ nlohmann::json comparable_config(const nlohmann::json& config) {
 }
 
 nlohmann::json read_json_file(const std::string& path, const std::string& flag) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(flag + " " + path + ": cannot be read (a folder)");
   std::ifstream f(path);
   if (!f) throw InputError(flag + " " + path + ": cannot be read");
   try {
