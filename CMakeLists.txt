@@ -15,8 +15,10 @@ endif()
 option(UAVVLC_FUZZ "Build the libFuzzer targets fuzz/*.cpp (needs clang: CXX=clang++)" OFF)
 if(UAVVLC_SANITIZE OR UAVVLC_FUZZ)
   # -fno-sanitize-recover: a UBSan finding fails the test instead of only printing.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow (double -> int out of range) is not part of GCC's "undefined".
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(UAVVLC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

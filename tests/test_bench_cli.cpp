@@ -128,6 +128,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--set sweep.seeds=4294967299", "config.sweep.seeds"},
                       BadInput{"--set 'sweep.gu_counts=[4294967306]'", "config.sweep.gu_counts"},
                       BadInput{"--altitudes 0", "sweep.altitudes"},
+                      BadInput{"--altitudes 10:1e66:1.5", "more than 10000 altitudes"},
                       BadInput{"--altitudes -5", "sweep.altitudes"},
                       BadInput{"--set 'sweep.altitudes=[]'", "config.sweep.altitudes must be a non-empty array"},
                       BadInput{"--set 'sweep.planners=[\"nope\"]'", "planner \"nope\" is unknown"},

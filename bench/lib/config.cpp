@@ -70,8 +70,10 @@ std::vector<nlohmann::json> parse_altitudes(const std::string& text) {
                    st = parse_number(parts[2], "--altitudes STEP");
       if (!(st > 0) || b < a)
         throw InputError("--altitudes " + item + ": must be START:STOP:STEP with STEP > 0 and STOP >= START");
-      const int n = static_cast<int>(std::floor((b - a) / st + 1e-9));
-      if (n > 10000) throw InputError("--altitudes " + item + ": more than 10000 altitudes");
+      // Counted in double first: 0:1e66:1.5 must not overflow the int (found by fuzz_lists).
+      const double count = std::floor((b - a) / st + 1e-9);
+      if (!(count <= 10000)) throw InputError("--altitudes " + item + ": more than 10000 altitudes");
+      const int n = static_cast<int>(count);
       for (int k = 0; k <= n; ++k) out.push_back(std::round((a + k * st) * 1e9) / 1e9);
     } else {
       throw InputError("--altitudes: \"" + item + "\" must be opt, a number or START:STOP:STEP");
