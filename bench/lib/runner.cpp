@@ -180,8 +180,17 @@ bool run_cells(const BenchConfig& c, const Channel& ch, const std::vector<Cell>&
         if (running > 0 && std::chrono::steady_clock::now() - last >= std::chrono::duration<double>(opt.checkpoint_s)) {
           const Results snapshot = results;  // write outside the lock
           lock.unlock();
-          on_checkpoint(snapshot);
+          std::exception_ptr err;
+          try {
+            on_checkpoint(snapshot);
+          } catch (...) {  // e.g. disk full: stop like a failed cell, never leave threads joinable
+            err = std::current_exception();
+          }
           lock.lock();
+          if (err) {
+            if (!first_error) first_error = err;
+            failed = true;
+          }
           last = std::chrono::steady_clock::now();
         }
       } else {
