@@ -12,9 +12,19 @@ option(UAVVLC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 if(UAVVLC_NATIVE)
   add_compile_options(-march=native)
 endif()
-if(UAVVLC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+option(UAVVLC_FUZZ "Build the libFuzzer targets fuzz/*.cpp (needs clang: CXX=clang++)" OFF)
+if(UAVVLC_SANITIZE OR UAVVLC_FUZZ)
+  # -fno-sanitize-recover: a UBSan finding fails the test instead of only printing.
+  # float-cast-overflow (double -> int out of range) is not part of GCC's "undefined".
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(UAVVLC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "UAVVLC_FUZZ needs clang (libFuzzer): CXX=clang++ cmake -DUAVVLC_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation everywhere
 endif()
 add_compile_options(-Wall -Wextra)
 
@@ -84,3 +94,14 @@ add_test(NAME plot_figures
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/test_plot_figures.py
           $<TARGET_FILE:bench_all> ${CMAKE_SOURCE_DIR}/tools/plot_figures.py)
 set_tests_properties(plot_figures PROPERTIES TIMEOUT 300)
+# fuzz/: one libFuzzer binary per fuzz/*.cpp (fuzz/targets.hpp holds the bodies; the
+# corpus in fuzz/corpus/ is also replayed by tests/test_sweep_fuzz_corpus.cpp).
+if(UAVVLC_FUZZ)
+  file(GLOB UAVVLC_FUZZ_SRC CONFIGURE_DEPENDS fuzz/*.cpp)
+  foreach(src ${UAVVLC_FUZZ_SRC})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE uavvlc_bench)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -1,6 +1,7 @@
 #include "bench/lib/config.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "env/errors.hpp"
@@ -73,8 +74,10 @@ std::vector<nlohmann::json> parse_altitudes(const std::string& text) {
                    st = parse_number(parts[2], "--altitudes STEP");
       if (!(st > 0) || b < a)
         throw InputError("--altitudes " + item + ": must be START:STOP:STEP with STEP > 0 and STOP >= START");
-      const int n = static_cast<int>(std::floor((b - a) / st + 1e-9));
-      if (n > 10000) throw InputError("--altitudes " + item + ": more than 10000 altitudes");
+      // Counted in double first: 0:1e66:1.5 must not overflow the int (found by fuzz_lists).
+      const double count = std::floor((b - a) / st + 1e-9);
+      if (!(count <= 10000)) throw InputError("--altitudes " + item + ": more than 10000 altitudes");
+      const int n = static_cast<int>(count);
       for (int k = 0; k <= n; ++k) out.push_back(std::round((a + k * st) * 1e9) / 1e9);
     } else {
       throw InputError("--altitudes: \"" + item + "\" must be opt, a number or START:STOP:STEP");
@@ -139,7 +142,9 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
           if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.gu_counts must be a non-empty array");
           c.sweep.gu_counts.clear();
           for (const auto& n : sv) {
-            if (!n.is_number_integer())
+            // Range-checked as 64-bit first: 4294967306 must not wrap to 10.
+            if (!n.is_number_integer() || n.get<std::int64_t>() < 1 || n.get<std::int64_t>() > kMaxGuCount ||
+                (n.is_number_unsigned() && n.get<std::uint64_t>() > static_cast<std::uint64_t>(kMaxGuCount)))
               throw InputError("config.sweep.gu_counts: entries must be integers in [1, " +
                                std::to_string(kMaxGuCount) + "]");
             c.sweep.gu_counts.push_back(n.get<int>());
@@ -149,7 +154,9 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
           for (const auto& a : sv) check_altitude_entry(a);
           c.sweep.altitudes = sv.get<std::vector<nlohmann::json>>();
         } else if (sk == "seeds") {
-          if (!sv.is_number_integer()) throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
+          if (!sv.is_number_integer() || sv.get<std::int64_t>() < 1 || sv.get<std::int64_t>() > 100000 ||
+              (sv.is_number_unsigned() && sv.get<std::uint64_t>() > 100000u))
+            throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
           c.sweep.seeds = sv.get<int>();
         } else if (sk == "altitudes_m") {
           // informational (the resolved altitudes), ignored on input
