@@ -1,0 +1,180 @@
+// cetsp: a near-optimal reference planner for the fixed-altitude problem, which is
+// the Close-Enough TSP (TSP with neighbourhoods): visit the service disk B(w_i, r)
+// of every GU from the start, open path (the mission ends where the last GU is
+// served) or closed tour (Scenario::closed_tour).
+//
+// Pipeline, from several starting orders:
+//  1. a visiting order on the GU positions: exact Held-Karp when I <= held_karp_max,
+//     nearest neighbour + 2-opt/Or-opt, and random orders + 2-opt/Or-opt;
+//  2. touching points optimised for that order (touching.hpp: exact two-neighbour
+//     steps; disks the path crosses anyway are dropped and re-checked);
+//  3. the order re-optimised (2-opt/Or-opt) on the touching points, then step 2
+//     again, until the length stops improving.
+// The best path over the starts is returned. Every touching point lies in the disk
+// shrunk by the relative `margin`, so each disk strictly contains a waypoint of the
+// path, and the replay puts a slot end on every waypoint: every GU is served.
+// Waypoints are clamped to the area [0, D]^2: projecting onto a convex set never
+// lengthens a path and keeps each point in its disk (the GU itself is in the area).
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "env/rng.hpp"
+#include "planners/cetsp/order.hpp"
+#include "planners/cetsp/touching.hpp"
+#include "planners/planner.hpp"
+
+namespace uavvlc {
+namespace {
+
+using cetsp::Disk;
+using cetsp::TouchingResult;
+
+class CetspPlanner final : public Planner {
+ public:
+  std::string name() const override { return "cetsp"; }
+  std::vector<ParamSpec> declared_params() const override {
+    return {{"margin", 1e-6, 0.0, 0.1, {}, "relative shrink of each service disk for the aim points (rounding slack)"},
+            {"starts", 8, 1, 1000, {}, "starting orders (Held-Karp or nearest neighbour, then random)"},
+            {"held_karp_max", 12, 0, 16, {}, "exact Held-Karp order on GU positions up to this many GUs"},
+            {"max_rounds", 20, 1, 1000, {}, "order / touching-point alternations per start"}};
+  }
+
+  PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override {
+    PlanOutput out;
+    const double r = sc.service_radius_m;
+    if (!(r > 0.0)) {
+      out.info["reason"] = "empty service region";
+      return out;
+    }
+    const double rr = r * (1.0 - param<double>("margin"));
+    const bool closed = sc.closed_tour;
+    // GUs the start already serves (slot 0, same test as the mission) need no visit.
+    std::vector<int> gu;
+    std::vector<Disk> disks;
+    for (int i = 0; i < sc.gu_count(); ++i) {
+      const double dx = sc.gus[i].x - sc.start.x, dy = sc.gus[i].y - sc.start.y;
+      if (dx * dx + dy * dy <= r * r) continue;
+      gu.push_back(i);
+      disks.push_back({sc.gus[i], rr});
+    }
+    const int n = static_cast<int>(disks.size());
+    out.info["disks_to_visit"] = n;
+    if (n == 0) {
+      out.status = PlanStatus::exact;
+      out.path = {sc.start};
+      return out;
+    }
+    std::vector<Vec2> centres(n);
+    for (int k = 0; k < n; ++k) centres[k] = disks[k].c;
+
+    const int starts = param<int>("starts"), hk_max = param<int>("held_karp_max"),
+              max_rounds = param<int>("max_rounds");
+    Rng rng(seed);
+    TouchingResult best;
+    best.length = INFINITY;
+    int best_start = -1, starts_run = 0;
+    for (int st = 0; st < starts; ++st) {
+      if (st > 0 && stop()) break;
+      std::vector<int> order;
+      if (st == 0 && n <= hk_max) {
+        order = cetsp::held_karp_order(sc.start, centres, closed);
+      } else if (st == 0 || (st == 1 && n <= hk_max)) {
+        order = cetsp::nearest_neighbour_order(sc.start, centres);
+        cetsp::improve_order(sc.start, centres, order, closed);
+      } else {
+        order.resize(n);
+        std::iota(order.begin(), order.end(), 0);
+        for (int k = n - 1; k > 0; --k) std::swap(order[k], order[rng.below(static_cast<std::uint64_t>(k) + 1)]);
+        cetsp::improve_order(sc.start, centres, order, closed);
+      }
+      TouchingResult t = touch(sc.start, disks, order, closed);
+      for (int round = 0; round < max_rounds; ++round) {
+        std::vector<Vec2> pts(n);
+        for (int k = 0; k < n; ++k) pts[t.order[k]] = t.points[k];
+        std::vector<int> ord = t.order;
+        if (!cetsp::improve_order(sc.start, pts, ord, closed)) break;
+        TouchingResult t2 = touch(sc.start, disks, ord, closed);
+        if (!(t2.length < t.length * (1 - 1e-12))) break;
+        t = std::move(t2);
+      }
+      ++starts_run;
+      if (t.length < best.length) {
+        best = std::move(t);
+        best_start = st;
+      }
+    }
+
+    Path path{sc.start};
+    for (const Vec2& p : best.points) path.push_back({std::clamp(p.x, 0.0, sc.area_m), std::clamp(p.y, 0.0, sc.area_m)});
+    if (closed) path.push_back(sc.start);
+    const int repairs = repair(sc, path);
+    out.status = PlanStatus::approximate;
+    out.path = std::move(path);
+    out.info["touching_length_m"] = best.length;
+    out.info["active_disks"] = best.active;
+    out.info["starts_run"] = starts_run;
+    out.info["best_start"] = best_start;
+    out.info["held_karp"] = n <= hk_max;
+    out.info["repairs"] = repairs;
+    return out;
+  }
+
+ private:
+  // Touching points for `order` (indices into disks); the result's order is in disk indices.
+  static TouchingResult touch(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>& order, bool closed) {
+    std::vector<Disk> d;
+    d.reserve(order.size());
+    for (int k : order) d.push_back(disks[k]);
+    TouchingResult t = cetsp::optimise_touching(s, d, closed);
+    for (auto& o : t.order) o = order[o];
+    return t;
+  }
+
+  // Safety net: a GU whose disk holds no waypoint gets one (on the path if the path
+  // crosses its disk, else a there-and-back detour). Returns how many were needed;
+  // by construction 0.
+  static int repair(const Scenario& sc, Path& path) {
+    const double r = sc.service_radius_m, r2 = r * r;
+    int repairs = 0;
+    for (const Vec2& g : sc.gus) {
+      bool has = false;
+      for (const Vec2& w : path) {
+        const double dx = g.x - w.x, dy = g.y - w.y;
+        has = has || dx * dx + dy * dy <= r2;
+      }
+      if (has) continue;
+      ++repairs;
+      double bd = INFINITY;
+      std::size_t be = 0;
+      Vec2 bq;
+      for (std::size_t e = 0; e + 1 < path.size(); ++e) {
+        const Vec2 a = path[e], ab = path[e + 1] - a;
+        const double L2 = ab.x * ab.x + ab.y * ab.y;
+        const double t = L2 > 0 ? std::clamp(((g.x - a.x) * ab.x + (g.y - a.y) * ab.y) / L2, 0.0, 1.0) : 0.0;
+        const Vec2 q = a + t * ab;
+        if (dist2(q, g) < bd) {
+          bd = dist2(q, g);
+          be = e;
+          bq = q;
+        }
+      }
+      if (path.size() == 1) {
+        bq = path[0];
+        be = 0;
+      }
+      const double d = dist(bq, g);
+      const Vec2 p = d <= 0.5 * r ? bq : g + ((0.5 * r) / d) * (bq - g);
+      std::vector<Vec2> ins{bq, p, bq};
+      if (path.size() == 1) ins = {p};
+      path.insert(path.begin() + static_cast<std::ptrdiff_t>(be) + 1, ins.begin(), ins.end());
+    }
+    return repairs;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> make_cetsp() { return std::make_unique<CetspPlanner>(); }
+
+}  // namespace uavvlc

@@ -1,0 +1,183 @@
+#include "planners/cetsp/order.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+namespace uavvlc::cetsp {
+
+double held_karp(const std::vector<double>& from_start, const std::vector<double>& cost,
+                 const std::vector<double>& to_start, std::vector<int>* order) {
+  const int n = static_cast<int>(from_start.size());
+  if (n == 0) {
+    if (order) order->clear();
+    return 0.0;
+  }
+  if (n > kHeldKarpMax) throw std::invalid_argument("held_karp: too many nodes");
+  const bool closed = !to_start.empty();
+  const std::uint32_t full = (1u << n) - 1;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // dp[S * n + j]: shortest path from the start through set S ending at j (j in S).
+  std::vector<double> dp(static_cast<std::size_t>(full + 1) * n, inf);
+  for (int j = 0; j < n; ++j) dp[(static_cast<std::size_t>(1u << j)) * n + j] = from_start[j];
+  for (std::uint32_t S = 1; S <= full; ++S) {
+    const double* row = &dp[static_cast<std::size_t>(S) * n];
+    for (int j = 0; j < n; ++j) {
+      if (!(S >> j & 1u)) continue;
+      const double base = row[j];
+      if (base == inf) continue;
+      const double* cj = &cost[static_cast<std::size_t>(j) * n];
+      std::uint32_t rest = full & ~S;
+      while (rest) {
+        const int k = __builtin_ctz(rest);
+        rest &= rest - 1;
+        double& t = dp[static_cast<std::size_t>(S | (1u << k)) * n + k];
+        const double v = base + cj[k];
+        if (v < t) t = v;
+      }
+    }
+  }
+  double best = inf;
+  int last = 0;
+  for (int j = 0; j < n; ++j) {
+    const double v = dp[static_cast<std::size_t>(full) * n + j] + (closed ? to_start[j] : 0.0);
+    if (v < best) {
+      best = v;
+      last = j;
+    }
+  }
+  if (order) {
+    order->assign(n, -1);
+    std::uint32_t S = full;
+    int j = last;
+    for (int pos = n - 1; pos >= 0; --pos) {
+      (*order)[pos] = j;
+      const std::uint32_t P = S & ~(1u << j);
+      if (!P) break;
+      const double target = dp[static_cast<std::size_t>(S) * n + j];
+      int prev = -1;
+      double bestd = inf;
+      for (int i = 0; i < n; ++i) {
+        if (!(P >> i & 1u)) continue;
+        const double d = std::abs(dp[static_cast<std::size_t>(P) * n + i] + cost[static_cast<std::size_t>(i) * n + j] - target);
+        if (d < bestd) {
+          bestd = d;
+          prev = i;
+        }
+      }
+      S = P;
+      j = prev;
+    }
+  }
+  return best;
+}
+
+std::vector<int> held_karp_order(Vec2 start, const std::vector<Vec2>& pts, bool closed) {
+  const int n = static_cast<int>(pts.size());
+  std::vector<double> fs(n), ts, c(static_cast<std::size_t>(n) * n);
+  for (int i = 0; i < n; ++i) {
+    fs[i] = dist(start, pts[i]);
+    for (int j = 0; j < n; ++j) c[static_cast<std::size_t>(i) * n + j] = dist(pts[i], pts[j]);
+  }
+  if (closed) ts = fs;
+  std::vector<int> order;
+  held_karp(fs, c, ts, &order);
+  return order;
+}
+
+double order_length(Vec2 start, const std::vector<Vec2>& pts, const std::vector<int>& order, bool closed) {
+  double len = 0;
+  Vec2 prev = start;
+  for (int i : order) {
+    len += dist(prev, pts[i]);
+    prev = pts[i];
+  }
+  if (closed && !order.empty()) len += dist(prev, start);
+  return len;
+}
+
+std::vector<int> nearest_neighbour_order(Vec2 start, const std::vector<Vec2>& pts) {
+  const int n = static_cast<int>(pts.size());
+  std::vector<char> used(n, 0);
+  std::vector<int> order;
+  Vec2 cur = start;
+  for (int step = 0; step < n; ++step) {
+    int best = -1;
+    double bd = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i)
+      if (!used[i] && dist2(cur, pts[i]) < bd) {
+        bd = dist2(cur, pts[i]);
+        best = i;
+      }
+    used[best] = 1;
+    order.push_back(best);
+    cur = pts[best];
+  }
+  return order;
+}
+
+bool improve_order(Vec2 start, const std::vector<Vec2>& pts, std::vector<int>& order, bool closed) {
+  const int n = static_cast<int>(order.size());
+  if (n < 2) return false;
+  constexpr double eps = 1e-10;
+  // Position -1 is the start; position n is the start (closed) or nothing (open).
+  auto at = [&](const std::vector<int>& o, int pos) -> const Vec2* {
+    if (pos < 0) return &start;
+    if (pos >= static_cast<int>(o.size())) return closed ? &start : nullptr;
+    return &pts[o[pos]];
+  };
+  auto d = [](const Vec2* a, const Vec2* b) { return a && b ? dist(*a, *b) : 0.0; };
+  bool changed = false;
+  for (int pass = 0; pass < 1000; ++pass) {
+    bool improved = false;
+    // 2-opt: reverse positions i..j.
+    for (int i = 0; i < n - 1; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        const Vec2 *p = at(order, i - 1), *a = at(order, i), *b = at(order, j), *q = at(order, j + 1);
+        const double delta = d(p, b) + d(a, q) - d(p, a) - d(b, q);
+        if (delta < -eps) {
+          std::reverse(order.begin() + i, order.begin() + j + 1);
+          improved = true;
+        }
+      }
+    // Or-opt: move positions i..i+L-1 elsewhere, possibly reversed.
+    for (int L = 1; L <= 3 && L < n; ++L)
+      for (int i = 0; i + L <= n; ++i) {
+        const Vec2 *p = at(order, i - 1), *a = at(order, i), *b = at(order, i + L - 1), *q = at(order, i + L);
+        const double gain = d(p, a) + d(b, q) - d(p, q);
+        if (gain <= eps) continue;
+        std::vector<int> seg(order.begin() + i, order.begin() + i + L), rest;
+        rest.reserve(n - L);
+        rest.insert(rest.end(), order.begin(), order.begin() + i);
+        rest.insert(rest.end(), order.begin() + i + L, order.end());
+        double best = gain - eps;
+        int best_gap = -1;
+        bool best_rev = false;
+        for (int g = 0; g <= static_cast<int>(rest.size()); ++g) {
+          if (g == i) continue;  // its own place
+          const Vec2 *u = at(rest, g - 1), *v = at(rest, g);
+          for (int rev = 0; rev < 2; ++rev) {
+            const Vec2 *x = rev ? b : a, *y = rev ? a : b;
+            const double c = d(u, x) + d(y, v) - d(u, v);
+            if (c < best) {
+              best = c;
+              best_gap = g;
+              best_rev = rev;
+            }
+          }
+        }
+        if (best_gap >= 0) {
+          if (best_rev) std::reverse(seg.begin(), seg.end());
+          rest.insert(rest.begin() + best_gap, seg.begin(), seg.end());
+          order = std::move(rest);
+          improved = true;
+        }
+      }
+    if (!improved) break;
+    changed = true;
+  }
+  return changed;
+}
+
+}  // namespace uavvlc::cetsp
