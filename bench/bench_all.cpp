@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/lib/config.hpp"
+#include "bench/lib/instance_run.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/sweep.hpp"
 #include "env/errors.hpp"
@@ -48,11 +49,22 @@ nlohmann::json set_patch(const std::string& kv) {
   return patch;
 }
 
+// --instance: one imported CETSP instance instead of the sweep (bench/lib/instance_run.hpp).
+int run_instance_file(const BenchConfig& cfg, const std::string& instance, const std::string& out, bool quiet) {
+  std::string table;
+  const auto doc = run_instance(cfg, instance, &table, quiet);
+  write_file_atomic(out, doc.dump(1) + "\n");
+  std::cout << table;
+  if (!quiet) std::cerr << "bench_all: wrote " << out << "\n";
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"bench_all: UAV-VLC trajectory planner benchmark (schema uavvlc.bench/1)"};
   std::string profile = "quick", preset_name, config_file, planners, gu_counts, altitudes, out = "bench.json";
   int seeds = 0;
-  bool record_paths = false, quiet = false, list = false;
+  bool record_paths = false, quiet = false, list = false, closed_tour = false;
+  std::string instance;
   std::vector<std::string> sets;
   app.add_option("--profile", profile, "sweep and budgets: quick (default, minutes) or paper (hours)");
   app.add_option("--preset", preset_name, "paper-calibrated (default) or paper-literal");
@@ -65,6 +77,9 @@ int run(int argc, char** argv) {
   app.add_option("--set", sets, "override KEY=VALUE, e.g. env.C_th_bps_hz=10, planners.scan.margin=0.01");
   app.add_flag("--record-paths", record_paths, "add each run's replayed path to the JSON");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_option("--instance", instance,
+                 "run the planners on one CETSP instance file (rows `x y z radius demand`, `//Depot is X, Y, Z`)");
+  app.add_flag("--closed-tour", closed_tour, "the mission also returns to the start (closed CETSP tour)");
   app.add_flag("--list-planners", list, "print the registered planners and their parameters, then exit");
   try {
     app.parse(argc, argv);
@@ -99,9 +114,11 @@ int run(int argc, char** argv) {
   if (!altitudes.empty()) cfg.sweep.altitudes = parse_altitudes(altitudes);
   if (app.count("--seeds")) cfg.sweep.seeds = seeds;
   if (record_paths) cfg.record_paths = true;
+  if (closed_tour) cfg.closed_tour = true;
   for (const auto& kv : sets) merge_config(cfg, set_patch(kv));
   finalize(cfg);
   check_writable(out);
+  if (!instance.empty()) return run_instance_file(cfg, instance, out, quiet);
 
   // Physics first: every altitude must serve before any planner runs.
   const Channel ch(cfg.env);

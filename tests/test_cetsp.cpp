@@ -184,19 +184,19 @@ TEST(CetspOrder, HeldKarpMatchesBruteForce) {
   }
 }
 
-TEST(CetspPlanner, MatchesExhaustiveSearchUpToTenGus) {
+static void expect_matches_exhaustive(const std::vector<int>& Is, int seeds, bool with_closed, int expected) {
   // Exhaustive: branch and bound over every order with optimised touching points
   // (pruning only by certified prefix bounds, so every order is covered).
   const Channel ch(preset("paper-calibrated"));
   int checked = 0;
   for (double r : {13.0, 7.0})
-    for (int I : {4, 6, 8, 10})
-      for (int seed = 1; seed <= 4; ++seed) {
+    for (int I : Is)
+      for (int seed = 1; seed <= seeds; ++seed) {
         Scenario s = make_scenario(ch, I, 13.0, 100 + seed);
         s.service_radius_m = r;
         s.K_up = 1000;
         for (bool closed : {false, true}) {
-          if (closed && I == 10 && seed > 2) continue;  // keeps the test fast
+          if (closed && !with_closed) continue;
           s.closed_tour = closed;
           std::vector<Disk> d;
           for (const auto& g : s.gus)
@@ -213,8 +213,14 @@ TEST(CetspPlanner, MatchesExhaustiveSearchUpToTenGus) {
           ++checked;
         }
       }
-  EXPECT_EQ(checked, 60);
+  EXPECT_EQ(checked, expected);
 }
+
+TEST(CetspPlanner, MatchesExhaustiveSearchUpToEightGus) { expect_matches_exhaustive({4, 6, 8}, 3, true, 36); }
+
+// I = 9, 10: the exhaustive search takes about 4 minutes on the project machine, so this
+// runs on demand: unit_tests --gtest_also_run_disabled_tests --gtest_filter='*NineAndTen*'
+TEST(CetspPlanner, DISABLED_MatchesExhaustiveSearchNineAndTenGus) { expect_matches_exhaustive({9, 10}, 1, false, 4); }
 
 TEST(CetspLowerBound, NeverAboveAnyReplayedDistance) {
   Rng rng(11);

@@ -46,10 +46,10 @@ nlohmann::json profile_json(const std::string& name) {
   // Profiles fix the sweep and budgets. "quick": minutes on 2 cores.
   // "paper": the paper's full sweep and budgets (Sec. IV), hours.
   if (name == "quick")
-    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
+    return {{"sweep", {{"planners", {"scan", "cetsp"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
                        {"seeds", 3}}}};
   if (name == "paper")
-    return {{"sweep", {{"planners", {"scan"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
+    return {{"sweep", {{"planners", {"scan", "cetsp"}}, {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}},
                        {"seeds", 10}}}};
   throw InputError("profile = \"" + name + "\" is unknown: must be one of paper, quick");
 }
@@ -157,11 +157,14 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
     } else if (key == "record_paths") {
       if (!v.is_boolean()) throw InputError("config.record_paths must be true or false");
       c.record_paths = v.get<bool>();
+    } else if (key == "closed_tour") {
+      if (!v.is_boolean()) throw InputError("config.closed_tour must be true or false");
+      c.closed_tour = v.get<bool>();
     } else if (key == "build" || key == "resolved") {
       // informational, written by bench_all; ignored on input
     } else {
       throw InputError("config." + key +
-                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths");
+                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths, closed_tour");
     }
   }
 }
@@ -198,7 +201,8 @@ void to_json(nlohmann::json& j, const BenchConfig& c) {
          {"gu_counts", c.sweep.gu_counts},
          {"altitudes", c.sweep.altitudes},
          {"seeds", c.sweep.seeds}}},
-       {"record_paths", c.record_paths}};
+       {"record_paths", c.record_paths},
+       {"closed_tour", c.closed_tour}};
 }
 
 }  // namespace uavvlc

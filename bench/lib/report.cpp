@@ -37,6 +37,8 @@ nlohmann::json summarize(const nlohmann::json& runs) {
   struct Acc {
     int n = 0, n_served = 0;
     double sum = 0, sum2 = 0, time = 0;
+    int n_gap = 0;
+    double sum_gap = 0;
     nlohmann::json key;
   };
   std::vector<std::string> order;
@@ -51,6 +53,10 @@ nlohmann::json summarize(const nlohmann::json& runs) {
     Acc& a = acc[k];
     ++a.n;
     a.time += r.at("plan_time_s").get<double>();
+    if (r.contains("gap") && r.at("gap").is_number()) {
+      ++a.n_gap;
+      a.sum_gap += r.at("gap").get<double>();
+    }
     if (r.at("served_all").get<bool>()) {
       const double d = r.at("distance_m").get<double>();
       ++a.n_served;
@@ -75,7 +81,9 @@ nlohmann::json summarize(const nlohmann::json& runs) {
                    {"distance_mean_m", mean},
                    {"distance_std_m", sd},
                    {"served_all_rate", static_cast<double>(a.n_served) / a.n},
-                   {"plan_time_mean_s", a.time / a.n}});
+                   {"plan_time_mean_s", a.time / a.n},
+                   {"gap_mean", a.n_gap > 0 ? nlohmann::json(a.sum_gap / a.n_gap) : nlohmann::json(nullptr)},
+                   {"n_gap", a.n_gap}});
   }
   return out;
 }
@@ -90,7 +98,24 @@ nlohmann::json make_document(const BenchConfig& c, const Channel& ch, const std:
                      {"native", build::native},
                      {"sanitized", build::sanitized}};
   return {{"schema", kSchema}, {"config", config}, {"derived", derived_json(ch)}, {"runs", runs},
-          {"summary", summarize(runs)}};
+          {"summary", summarize(runs)}, {"gap_by_planner", gap_by_planner(runs)}};
+}
+
+nlohmann::json gap_by_planner(const nlohmann::json& runs) {
+  std::map<std::string, std::pair<int, double>> acc;
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& r : runs) {
+    const auto p = r.at("planner").get<std::string>();
+    auto& a = acc[p];
+    if (r.contains("gap") && r.at("gap").is_number()) {
+      ++a.first;
+      a.second += r.at("gap").get<double>();
+    }
+  }
+  for (const auto& [p, a] : acc)
+    out[p] = {{"gap_mean", a.first > 0 ? nlohmann::json(a.second / a.first) : nlohmann::json(nullptr)},
+              {"n_gap", a.first}};
+  return out;
 }
 
 std::string paper_table(const nlohmann::json& summary) {

@@ -17,6 +17,8 @@ inline constexpr const char* kSchema = "uavvlc.bench/1";
 nlohmann::json derived_json(const Channel& ch);
 // Per planner x gu_count x altitude, in the order the runs came.
 nlohmann::json summarize(const nlohmann::json& runs);
+// Mean gap (distance / lower bound - 1, runs with a gap) per planner over all runs.
+nlohmann::json gap_by_planner(const nlohmann::json& runs);
 nlohmann::json make_document(const BenchConfig& c, const Channel& ch, const std::vector<double>& altitudes,
                              const nlohmann::json& runs);
 

@@ -4,6 +4,7 @@
 
 #include "env/rng.hpp"
 #include "env/scenario.hpp"
+#include "planners/cetsp/lower_bound.hpp"
 #include "planners/registry.hpp"
 
 namespace uavvlc {
@@ -32,7 +33,17 @@ std::uint64_t planner_seed(const Cell& cell) {
 }
 
 RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell) {
-  const Scenario sc = make_scenario(ch, cell.gu_count, cell.altitude_m, static_cast<std::uint64_t>(cell.seed));
+  Scenario sc = make_scenario(ch, cell.gu_count, cell.altitude_m, static_cast<std::uint64_t>(cell.seed));
+  sc.closed_tour = c.closed_tour;
+  return run_scenario(c, sc, cell);
+}
+
+nlohmann::json gap_json(const RunRecord& r) {
+  if (!r.replay.complete || !(r.lower_bound_m > 0)) return nullptr;
+  return r.replay.distance_m / r.lower_bound_m - 1.0;
+}
+
+RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell) {
   auto planner = make_planner(cell.planner);
   planner->set_params(c.planners.contains(cell.planner) ? c.planners.at(cell.planner) : nlohmann::json::object());
   const TerminationCondition stop;
@@ -46,6 +57,9 @@ RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell) {
   r.waypoints = out.path.size();
   r.info = std::move(out.info);
   r.replay = replay(sc, out.path);  // the judge
+  const auto lb = cetsp::cetsp_lower_bound(sc);  // depends on the scenario only
+  r.lower_bound_m = lb.value;
+  r.lower_bound = cetsp::to_json(lb);
   return r;
 }
 
@@ -64,6 +78,9 @@ nlohmann::json to_json(const RunRecord& r, bool record_path) {
                       {"waypoints", r.waypoints},
                       {"refused_moves", r.replay.refused_moves},
                       {"max_slot_m", r.replay.max_slot_m},
+                      {"lower_bound_m", r.lower_bound_m},
+                      {"gap", gap_json(r)},
+                      {"lower_bound", r.lower_bound},
                       {"info", r.info}};
   if (record_path) j["flown_path"] = r.replay.flown;
   return j;

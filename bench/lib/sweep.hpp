@@ -28,6 +28,8 @@ struct RunRecord {
   double plan_time_s = 0.0;
   std::size_t waypoints = 0;
   nlohmann::json info;  // planner extras
+  double lower_bound_m = 0.0;  // certified lower bound on the scenario's optimum (planners/cetsp/lower_bound.hpp)
+  nlohmann::json lower_bound;  // its parts
 };
 
 // Resolved altitudes ("opt" -> Eq. (11)), each checked for feasibility before any planning.
@@ -40,6 +42,10 @@ std::vector<Cell> make_cells(const BenchConfig& c, const std::vector<double>& al
 std::uint64_t planner_seed(const Cell& cell);
 
 RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell);
+// The same on a given scenario (run_cell builds it from the cell; --instance imports it).
+RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell);
+// distance / lower_bound - 1, or null when the bound is 0 or not every GU was served.
+nlohmann::json gap_json(const RunRecord& r);
 
 nlohmann::json to_json(const RunRecord& r, bool record_path);
 

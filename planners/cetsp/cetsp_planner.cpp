@@ -20,6 +20,7 @@
 #include <numeric>
 
 #include "env/rng.hpp"
+#include "planners/cetsp/exact.hpp"
 #include "planners/cetsp/order.hpp"
 #include "planners/cetsp/touching.hpp"
 #include "planners/planner.hpp"
@@ -37,7 +38,11 @@ class CetspPlanner final : public Planner {
     return {{"margin", 1e-6, 0.0, 0.1, {}, "relative shrink of each service disk for the aim points (rounding slack)"},
             {"starts", 8, 1, 1000, {}, "starting orders (Held-Karp or nearest neighbour, then random)"},
             {"held_karp_max", 12, 0, 16, {}, "exact Held-Karp order on GU positions up to this many GUs"},
-            {"max_rounds", 20, 1, 1000, {}, "order / touching-point alternations per start"}};
+            {"max_rounds", 20, 1, 1000, {}, "order / touching-point alternations per start"},
+            {"exact_max", 8, 0, 12, {}, "up to this many disks: branch and bound over all orders instead"},
+            {"exact_node_budget", 40000, 1, 100000000, {}, "prefix evaluations of that branch and bound"},
+            {"reinsert_max", 14, 0, 100, {},
+             "up to this many disks: finish with moves of one disk scored by re-optimised touching points"}};
   }
 
   PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override {
@@ -73,7 +78,7 @@ class CetspPlanner final : public Planner {
     Rng rng(seed);
     TouchingResult best;
     best.length = INFINITY;
-    int best_start = -1, starts_run = 0;
+    int best_start = -1, starts_run = 0, reinsertions = 0;
     for (int st = 0; st < starts; ++st) {
       if (st > 0 && stop()) break;
       std::vector<int> order;
@@ -98,12 +103,30 @@ class CetspPlanner final : public Planner {
         if (!(t2.length < t.length * (1 - 1e-12))) break;
         t = std::move(t2);
       }
+      if (n <= param<int>("reinsert_max") && n > param<int>("exact_max"))
+        reinsertions += reinsert(sc.start, disks, t, closed, stop);
       ++starts_run;
       if (t.length < best.length) {
         best = std::move(t);
         best_start = st;
       }
     }
+
+    bool exact_done = false;
+    if (n <= param<int>("exact_max")) {
+      cetsp::ExactOptions eo;
+      eo.node_budget = param<int>("exact_node_budget");
+      const auto ex = cetsp::exact_cetsp(sc.start, disks, closed, eo);
+      exact_done = ex.complete;
+      out.info["exact_complete"] = ex.complete;
+      out.info["exact_lower_m"] = ex.lower;
+      if (ex.upper < best.length) {
+        best = ex.best;
+        best_start = -2;
+      }
+    }
+    if (!exact_done && n <= param<int>("reinsert_max") && n <= param<int>("exact_max"))
+      reinsertions += reinsert(sc.start, disks, best, closed, stop);
 
     Path path{sc.start};
     for (const Vec2& p : best.points) path.push_back({std::clamp(p.x, 0.0, sc.area_m), std::clamp(p.y, 0.0, sc.area_m)});
@@ -117,6 +140,7 @@ class CetspPlanner final : public Planner {
     out.info["best_start"] = best_start;
     out.info["held_karp"] = n <= hk_max;
     out.info["repairs"] = repairs;
+    out.info["reinsertions"] = reinsertions;
     return out;
   }
 
@@ -129,6 +153,45 @@ class CetspPlanner final : public Planner {
     TouchingResult t = cetsp::optimise_touching(s, d, closed);
     for (auto& o : t.order) o = order[o];
     return t;
+  }
+
+  // Moves one disk to another place in the order, or reverses a stretch, each move scored by the length of
+  // its re-optimised touching points; first improvement, until none (or 6 passes).
+  static int reinsert(Vec2 s, const std::vector<Disk>& disks, TouchingResult& best, bool closed,
+                      const TerminationCondition& stop) {
+    const int n = static_cast<int>(best.order.size());
+    int moves = 0;
+    for (int pass = 0; pass < 6 && !stop(); ++pass) {
+      bool improved = false;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          if (j == i) continue;
+          std::vector<int> ord = best.order;
+          const int k = ord[i];
+          ord.erase(ord.begin() + i);
+          ord.insert(ord.begin() + j, k);
+          TouchingResult t = touch(s, disks, ord, closed);
+          if (t.length < best.length * (1 - 1e-9)) {
+            best = std::move(t);
+            improved = true;
+            ++moves;
+          }
+        }
+      // Segment reversals (2-opt) scored the same way.
+      for (int i = 0; i + 1 < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+          std::vector<int> ord = best.order;
+          std::reverse(ord.begin() + i, ord.begin() + j + 1);
+          TouchingResult t = touch(s, disks, ord, closed);
+          if (t.length < best.length * (1 - 1e-9)) {
+            best = std::move(t);
+            improved = true;
+            ++moves;
+          }
+        }
+      if (!improved) break;
+    }
+    return moves;
   }
 
   // Safety net: a GU whose disk holds no waypoint gets one (on the path if the path
