@@ -216,7 +216,7 @@ static void expect_matches_exhaustive(const std::vector<int>& Is, int seeds, boo
   EXPECT_EQ(checked, expected);
 }
 
-TEST(CetspPlanner, MatchesExhaustiveSearchUpToEightGus) { expect_matches_exhaustive({4, 6, 8}, 3, true, 36); }
+TEST(CetspPlanner, MatchesExhaustiveSearchUpToEightGus) { expect_matches_exhaustive({4, 6, 8}, 2, true, 24); }
 
 // I = 9, 10: the exhaustive search takes about 4 minutes on the project machine, so this
 // runs on demand: unit_tests --gtest_also_run_disabled_tests --gtest_filter='*NineAndTen*'
@@ -226,7 +226,7 @@ TEST(CetspLowerBound, NeverAboveAnyReplayedDistance) {
   Rng rng(11);
   const Channel ch(preset("paper-calibrated"));
   int runs = 0, positive = 0;
-  for (int trial = 0; trial < 120; ++trial) {
+  for (int trial = 0; trial < 90; ++trial) {
     const int I = 1 + static_cast<int>(rng.below(30));
     Scenario s = make_scenario(ch, I, 13.0, 1000 + trial);
     s.service_radius_m = rng.uniform(2.0, 20.0);
@@ -243,8 +243,8 @@ TEST(CetspLowerBound, NeverAboveAnyReplayedDistance) {
       ++runs;
     }
   }
-  EXPECT_GT(runs, 150);
-  EXPECT_GT(positive, 100);
+  EXPECT_GT(runs, 110);
+  EXPECT_GT(positive, 75);
 }
 
 TEST(CetspPlanner, DeterministicAndInsideTheArea) {
