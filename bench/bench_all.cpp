@@ -17,6 +17,7 @@
 #include "bench/lib/config.hpp"
 #include "bench/lib/merge.hpp"
 #include "bench/lib/ompl_log.hpp"
+#include "bench/lib/instance_run.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
@@ -47,13 +48,23 @@ nlohmann::json set_patch(const std::string& kv) {
   return patch;
 }
 
+// --instance: one imported CETSP instance instead of the sweep (bench/lib/instance_run.hpp).
+int run_instance_file(const BenchConfig& cfg, const std::string& instance, const std::string& out, bool quiet) {
+  std::string table;
+  const auto doc = run_instance(cfg, instance, &table, quiet);
+  write_file_atomic(out, doc.dump(1) + "\n");
+  std::cout << table;
+  if (!quiet) std::cerr << "bench_all: wrote " << out << "\n";
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"bench_all: UAV-VLC trajectory planner benchmark (schema uavvlc.bench/1)"};
   std::string profile = "quick", preset_name, config_file, planners, gu_counts, altitudes, out = "bench.json";
-  std::string shard_text, resume_file, ompl_prefix;
+  std::string shard_text, resume_file, ompl_prefix, instance;
   int seeds = 0, threads = 1, td3_episodes = 0;
   double checkpoint_s = 60.0;
-  bool record_paths = false, quiet = false, list = false;
+  bool record_paths = false, quiet = false, list = false, closed_tour = false;
   std::vector<std::string> sets;
   app.add_option("--profile", profile, "sweep and budgets: quick (default, minutes) or paper (hours)");
   app.add_option("--preset", preset_name, "paper-calibrated (default) or paper-literal");
@@ -68,6 +79,9 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   app.add_flag("--record-paths", record_paths, "add each run's replayed path to the JSON");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_option("--instance", instance,
+                 "run the planners on one CETSP instance file (rows `x y z radius demand`, `//Depot is X, Y, Z`)");
+  app.add_flag("--closed-tour", closed_tour, "the mission also returns to the start (closed CETSP tour)");
   app.add_flag("--list-planners", list, "print the registered planners and their parameters, then exit");
   app.add_option("--threads", threads, "run N cells at once (results identical whatever N; default 1)");
   app.add_option("--shard", shard_text, "K/N: run only the cells k with k % N == K-1 (combine with `merge`)");
@@ -109,6 +123,7 @@ int run(int argc, char** argv) {
   if (record_paths) cfg.record_paths = true;
   if (app.count("--td3-episodes"))  // sugar for planners.<td3 variant>.episodes
     for (const char* n : {"td3", "td3-plain", "td3-large"}) merge_config(cfg, {{"planners", {{n, {{"episodes", td3_episodes}}}}}});
+  if (closed_tour) cfg.closed_tour = true;
   for (const auto& kv : sets) merge_config(cfg, set_patch(kv));
   finalize(cfg);
   if (threads < 1 || threads > 1024) throw InputError("--threads " + std::to_string(threads) + ": must be in [1, 1024]");
@@ -117,6 +132,7 @@ int run(int argc, char** argv) {
   const ShardSpec shard = shard_text.empty() ? ShardSpec{} : parse_shard(shard_text);
   check_writable(out);
   if (!ompl_prefix.empty()) check_writable(ompl_prefix + ".log", "--ompl-log");
+  if (!instance.empty()) return run_instance_file(cfg, instance, out, quiet);
 
   // Physics first: every altitude must serve before any planner runs.
   const Channel ch(cfg.env);

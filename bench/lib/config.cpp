@@ -47,12 +47,12 @@ nlohmann::json profile_json(const std::string& name) {
   // Profiles fix the sweep and budgets. "quick": minutes on 2 cores.
   // "paper": the paper's full sweep and budgets (Sec. IV), hours.
   if (name == "quick")
-    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "td3"}}, {"gu_counts", {10, 15, 20, 25, 30}},
+    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3"}}, {"gu_counts", {10, 15, 20, 25, 30}},
                        {"altitudes", {"opt"}}, {"seeds", 3}}},
             // td3: a small training budget (README: measured cost and success rate).
             {"planners", {{"td3", {{"episodes", 100}}}}}};
   if (name == "paper")
-    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "td3", "td3-plain", "td3-large"}},
+    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3", "td3-plain", "td3-large"}},
                        {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}}, {"seeds", 10}}},
             // N_max = 8000 training episodes per scenario (Sec. IV), hours per run.
             {"planners", {{"td3", {{"episodes", 8000}}}, {"td3-plain", {{"episodes", 8000}}}, {"td3-large", {{"episodes", 8000}}}}}};
@@ -168,11 +168,14 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
     } else if (key == "record_paths") {
       if (!v.is_boolean()) throw InputError("config.record_paths must be true or false");
       c.record_paths = v.get<bool>();
+    } else if (key == "closed_tour") {
+      if (!v.is_boolean()) throw InputError("config.closed_tour must be true or false");
+      c.closed_tour = v.get<bool>();
     } else if (key == "build" || key == "resolved") {
       // informational, written by bench_all; ignored on input
     } else {
       throw InputError("config." + key +
-                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths");
+                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths, closed_tour");
     }
   }
 }
@@ -209,7 +212,8 @@ void to_json(nlohmann::json& j, const BenchConfig& c) {
          {"gu_counts", c.sweep.gu_counts},
          {"altitudes", c.sweep.altitudes},
          {"seeds", c.sweep.seeds}}},
-       {"record_paths", c.record_paths}};
+       {"record_paths", c.record_paths},
+       {"closed_tour", c.closed_tour}};
 }
 
 }  // namespace uavvlc
