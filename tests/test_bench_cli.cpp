@@ -156,3 +156,24 @@ INSTANTIATE_TEST_SUITE_P(
       for (const char* c = info.param.args; *c; ++c) n += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
       return n + "_" + std::to_string(info.index);
     });
+
+TEST(BenchAll, LowerBoundCanBeSwitchedOffAndIsSharedAcrossPlanners) {
+  const auto dir = temp_dir("lb");
+  const auto a = dir / "a.json", b = dir / "b.json";
+  ASSERT_EQ(run_bench_all("--planners scan,cetsp --gu-counts 8 --seeds 2 --quiet --out " + a.string()).code, 0);
+  ASSERT_EQ(run_bench_all("--planners scan --gu-counts 8 --seeds 2 --quiet --set lower_bound=false --out " +
+                          b.string()).code, 0);
+  const auto da = read_json(a), db = read_json(b);
+  ASSERT_EQ(da["runs"].size(), 4u);
+  for (int k = 0; k < 2; ++k) {  // the same scenario gives the same bound to every planner
+    EXPECT_GT(da["runs"][k]["lower_bound_m"].get<double>(), 0.0);
+    EXPECT_EQ(da["runs"][k]["lower_bound_m"], da["runs"][k + 2]["lower_bound_m"]);
+    EXPECT_LE(da["runs"][k]["lower_bound_m"].get<double>(), da["runs"][k + 2]["distance_m"].get<double>());
+  }
+  EXPECT_EQ(db["config"]["lower_bound"], false);
+  for (const auto& r : db["runs"]) {
+    EXPECT_TRUE(r["lower_bound_m"].is_null());
+    EXPECT_TRUE(r["gap"].is_null());
+  }
+  fs::remove_all(dir);
+}

@@ -47,7 +47,7 @@ def main():
     try:
         small = os.path.join(tmp, "small.json")
         r = run([BENCH_ALL, "--planners", "scan", "--gu-counts", "10,12", "--altitudes", "12,opt,14", "--seeds", "2",
-                 "--record-paths", "--quiet", "--out", small])
+                 "--record-paths", "--quiet", "--set", "lower_bound=false", "--out", small])
         check(r.returncode == 0, f"bench_all ran: {r.stderr}")
         doc = json.load(open(small))
         run0 = doc["runs"][0]

@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSweep = "--planners scan --gu-counts 10,13 --altitudes 12,opt --seeds 3 --quiet";
+// Orchestration tests: the lower bound (0.3 s a scenario) is switched off to keep them fast.
+const std::string kSweep = "--planners scan --gu-counts 10,13 --altitudes 12,opt --seeds 3 --quiet --set lower_bound=false";
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -159,7 +160,7 @@ static int run_and_interrupt(const std::string& args, const fs::path& out, const
 TEST(SweepRunner, InterruptedRunResumesToTheSameResult) {
   const auto dir = temp_dir("interrupt");
   // Big enough that it cannot finish in the moment between progress line 50 and SIGINT.
-  const std::string sweep = "--planners scan --gu-counts 30 --seeds 20000 --threads 2";
+  const std::string sweep = "--planners scan --gu-counts 30 --seeds 20000 --set lower_bound=false --threads 2";
   const int code = run_and_interrupt(sweep, dir / "part.json", dir / "log.txt");
   ASSERT_EQ(code, kExitInterrupted) << slurp(dir / "log.txt");
   const auto part = read_json(dir / "part.json");
@@ -190,7 +191,7 @@ TEST(SweepRunner, InterruptedRunResumesToTheSameResult) {
   EXPECT_EQ(reused, part["runs"].size());
 
   // Resuming with another config is bad input.
-  const auto bad = run_bench_all("--planners scan --gu-counts 30 --seeds 20000 --set env.K_up=2 --quiet --resume " +
+  const auto bad = run_bench_all("--planners scan --gu-counts 30 --seeds 20000 --set lower_bound=false --set env.K_up=2 --quiet --resume " +
                                  (dir / "part.json").string() + " --out " + (dir / "bad.json").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("config differs"), std::string::npos) << bad.output;
@@ -276,7 +277,7 @@ TEST(SweepRunner, OmplLogHasGapColumnWhenRunsCarryIt) {
 
 TEST(SweepRunner, KilledRunLeavesAValidCheckpointToResume) {
   const auto dir = temp_dir("kill");
-  const std::string sweep = "--planners scan --gu-counts 30 --seeds 20000 --quiet";
+  const std::string sweep = "--planners scan --gu-counts 30 --seeds 20000 --set lower_bound=false --quiet";
   const auto out = dir / "ck.json";
   // kill -9 (no chance to clean up) right after the first checkpoint landed.
   const int code = run_and_signal(sweep + " --checkpoint 0.05", out, dir / "log.txt", SIGKILL,

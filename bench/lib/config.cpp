@@ -168,6 +168,9 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
     } else if (key == "record_paths") {
       if (!v.is_boolean()) throw InputError("config.record_paths must be true or false");
       c.record_paths = v.get<bool>();
+    } else if (key == "lower_bound") {
+      if (!v.is_boolean()) throw InputError("config.lower_bound must be true or false");
+      c.lower_bound = v.get<bool>();
     } else if (key == "closed_tour") {
       if (!v.is_boolean()) throw InputError("config.closed_tour must be true or false");
       c.closed_tour = v.get<bool>();
@@ -175,7 +178,7 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
       // informational, written by bench_all; ignored on input
     } else {
       throw InputError("config." + key +
-                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths, closed_tour");
+                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths, lower_bound, closed_tour");
     }
   }
 }
@@ -213,6 +216,7 @@ void to_json(nlohmann::json& j, const BenchConfig& c) {
          {"altitudes", c.sweep.altitudes},
          {"seeds", c.sweep.seeds}}},
        {"record_paths", c.record_paths},
+       {"lower_bound", c.lower_bound},
        {"closed_tour", c.closed_tour}};
 }
 

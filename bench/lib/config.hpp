@@ -28,6 +28,7 @@ struct BenchConfig {
   nlohmann::json planners = nlohmann::json::object();     // name -> parameter overrides
   SweepSpec sweep;
   bool record_paths = false;  // add each run's replayed path (slot ends) to the JSON
+  bool lower_bound = true;    // compute the certified lower bound and gap of every run
   bool closed_tour = false;   // the mission also returns to the start (CETSP closed mode)
 };
 

@@ -31,7 +31,7 @@ nlohmann::json run_instance(const BenchConfig& cfg, const std::string& file, std
       nlohmann::json j = to_json(r, cfg.record_paths);
       const nlohmann::json gap = j.at("gap");
       o << std::setw(12) << p << " | " << std::setw(5) << seed << " | " << std::setw(12) << std::fixed
-        << std::setprecision(4) << r.replay.distance_m << " | " << std::setw(12) << r.lower_bound_m << " | "
+        << std::setprecision(4) << r.replay.distance_m << " | " << std::setw(12) << r.lower_bound_m.value_or(0.0) << " | "
         << std::setw(9) << (gap.is_number() ? std::to_string(gap.get<double>() * 100).substr(0, 7) + "%" : "-")
         << " | " << r.replay.served_count << "/" << sc.gu_count() << (r.replay.complete ? "" : " (incomplete)")
         << "\n";

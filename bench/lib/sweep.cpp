@@ -1,6 +1,8 @@
 #include "bench/lib/sweep.hpp"
 
 #include <chrono>
+#include <map>
+#include <mutex>
 
 #include "env/rng.hpp"
 #include "env/scenario.hpp"
@@ -39,9 +41,27 @@ RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell) {
 }
 
 nlohmann::json gap_json(const RunRecord& r) {
-  if (!r.replay.complete || !(r.lower_bound_m > 0)) return nullptr;
-  return r.replay.distance_m / r.lower_bound_m - 1.0;
+  if (!r.lower_bound_m || !r.replay.complete || !(*r.lower_bound_m > 0)) return nullptr;
+  return r.replay.distance_m / *r.lower_bound_m - 1.0;
 }
+
+namespace {
+// The bound is a pure function of the scenario and costs ~0.3 s at I = 30, while every
+// planner of a sweep flies the same scenarios: compute it once per scenario per process.
+std::pair<double, nlohmann::json> lower_bound_of(const Scenario& sc) {
+  static std::mutex mu;
+  static std::map<std::string, std::pair<double, nlohmann::json>> memo;
+  const std::string key = nlohmann::json(sc).dump();
+  {
+    const std::lock_guard<std::mutex> lock(mu);
+    if (const auto it = memo.find(key); it != memo.end()) return it->second;
+  }
+  const auto lb = cetsp::cetsp_lower_bound(sc);
+  std::pair<double, nlohmann::json> v{lb.value, cetsp::to_json(lb)};
+  const std::lock_guard<std::mutex> lock(mu);
+  return memo.emplace(key, std::move(v)).first->second;
+}
+}  // namespace
 
 RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell) {
   auto planner = make_planner(cell.planner);
@@ -58,9 +78,7 @@ RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cel
   r.info = std::move(out.info);
   r.replay = replay(sc, out.path);  // the judge
   r.scenario = sc;
-  const auto lb = cetsp::cetsp_lower_bound(sc);  // depends on the scenario only
-  r.lower_bound_m = lb.value;
-  r.lower_bound = cetsp::to_json(lb);
+  if (c.lower_bound) std::tie(r.lower_bound_m, r.lower_bound) = lower_bound_of(sc);
   return r;
 }
 
@@ -81,7 +99,7 @@ nlohmann::json to_json(const RunRecord& r, bool record_path) {
                       {"max_slot_m", r.replay.max_slot_m},
                       {"service_radius_m", r.scenario.service_radius_m},
                       {"reception_radius_m", r.scenario.reception_radius_m},
-                      {"lower_bound_m", r.lower_bound_m},
+                      {"lower_bound_m", r.lower_bound_m ? nlohmann::json(*r.lower_bound_m) : nlohmann::json(nullptr)},
                       {"gap", gap_json(r)},
                       {"lower_bound", r.lower_bound},
                       {"info", r.info}};

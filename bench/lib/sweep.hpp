@@ -3,6 +3,7 @@
 // bench/ only wires env/ and planners/; the replay is the only judge.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,7 @@ struct RunRecord {
   std::size_t waypoints = 0;
   nlohmann::json info;  // planner extras
   Scenario scenario;    // what was flown over (GUs, radii at this altitude), for the JSON
-  double lower_bound_m = 0.0;  // certified lower bound on the scenario's optimum (planners/cetsp/lower_bound.hpp)
+  std::optional<double> lower_bound_m;  // unset when config.lower_bound is false;  // certified lower bound on the scenario's optimum (planners/cetsp/lower_bound.hpp)
   nlohmann::json lower_bound;  // its parts
 };
 
