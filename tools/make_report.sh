@@ -62,6 +62,7 @@ available() {
 bench_run() {  # NAME ARGS...: runs bench_all, keeps its table, logs command and wall time
   local name=$1 t0
   shift
+  set -- "$@" --threads "${UAVVLC_THREADS:-$(nproc)}"  # results are identical whatever the thread count
   t0=$(date +%s)
   echo "make_report: bench_all $* --out $out/$name.json" >&2
   "$bench" "$@" --out "$out/$name.json" >"$out/$name.txt"
