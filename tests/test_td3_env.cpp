@@ -109,3 +109,37 @@ TEST(Td3Env, RefusedMoveCostsPobAndTheCapTruncates) {
   EXPECT_TRUE(st.truncated);
   EXPECT_FALSE(st.terminal);
 }
+
+// reward_form = difference: each slot pays the change of r_tanh(zeta), so the
+// undiscounted return telescopes to r_tanh(zeta_final) + kappa_r_dis r_dis; the
+// level form pays r_tanh(zeta_n) itself.
+TEST(Td3Env, DifferenceFormTelescopesToTheFinalPheromone) {
+  Scenario sc = two_gus();
+  sc.gus = {{50 + 20.5, 50}};  // 20.5 m east: in the annulus, served after 4 slots east (d = 12.5)
+  PheromoneReward rw;
+  rw.rho = 0.1;
+  rw.difference = true;
+  rw.kappa_r_dis = 10.0;
+  PheromoneReward lv = rw;
+  lv.difference = false;
+  PheromoneEnv env(sc, rw, 100), level(sc, lv, 100);
+  VecF s, s2, t, t2;
+  env.reset(s);
+  level.reset(t);
+  double ret = 0.0, prev = 0.0;
+  EnvStep st, lt;
+  for (int k = 0; k < 4; ++k) {
+    st = env.step(action(0.0, 1.0), s2);
+    lt = level.step(action(0.0, 1.0), t2);
+    EXPECT_NEAR(env.zeta(), level.zeta(), 1e-12);  // the pheromone itself does not depend on the form
+    const double bonus = st.terminal ? 10.0 / 8.0 : 0.0;
+    EXPECT_NEAR(st.reward, env.r_tanh(env.zeta()) - prev + bonus, 1e-6);
+    EXPECT_NEAR(lt.reward, level.r_tanh(level.zeta()) + bonus, 1e-6);
+    prev = env.r_tanh(env.zeta());
+    ret += st.reward;
+  }
+  ASSERT_TRUE(st.terminal);
+  EXPECT_NEAR(ret, env.r_tanh(env.zeta()) + 10.0 / 8.0, 1e-5);
+  // zeta: 3 slots of +0.2 approach (20.5 -> 14.5) and the serving slot, minus 4 kappa_dis.
+  EXPECT_NEAR(env.zeta(), 3 * 0.2 + 1.0 - 4 * 0.02, 1e-9);
+}

@@ -11,7 +11,7 @@ using namespace uavvlc;
 
 namespace {
 nlohmann::json small_budget() {
-  return {{"episodes", 12}, {"step_cap", 150}, {"learning_starts", 300}, {"batch", 64}, {"hidden", "32,32"},
+  return {{"episodes", 12}, {"step_cap", 150}, {"learning_starts", 300}, {"warmup", 300}, {"batch", 64}, {"hidden", "32,32"},
           {"eval_every", 4}, {"progress", false}};
 }
 }  // namespace
@@ -33,11 +33,33 @@ TEST(Td3Planner, ReplayAgreesAndSameSeedSamePath) {
     EXPECT_EQ(a.status == PlanStatus::exact, r.served_all);
     const auto& lc = a.info.at("learning_curve");
     EXPECT_EQ(lc.at("episode_return").size(), 12u);
+    ASSERT_EQ(lc.at("episode").size(), 12u);  // tools/plot_figures.py reads episode + episode_return
+    EXPECT_EQ(lc.at("episode").front().get<int>(), 1);
+    EXPECT_EQ(lc.at("episode").back().get<int>(), 12);
     EXPECT_EQ(lc.at("greedy_eval").size(), 3u);
     EXPECT_GT(a.info.at("updates").get<int>(), 0);
     EXPECT_GE(a.info.at("train_wall_s").get<double>(), 0.0);
     EXPECT_TRUE(a.info.contains("convergence_episode"));
   }
+}
+
+// The non-default training options: the printed Eq. (6) (level), clipped heading
+// noise, the compressed noise schedule, and exploring starts. Training may start
+// anywhere, but the planned roll-out starts at the scenario's start.
+TEST(Td3Planner, AlternativeTrainingOptionsStillPlanFromTheStart) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
+  auto p = make_planner("td3");
+  auto cfg = small_budget();
+  cfg.update({{"reward_form", "level"}, {"heading_noise", "clip"}, {"expl_schedule", "budget"},
+              {"random_start", 1.0}, {"warmup", 0}});
+  p->set_params(cfg);
+  const auto a = p->solve(sc, 5, TerminationCondition());
+  const auto b = p->solve(sc, 5, TerminationCondition());
+  ASSERT_FALSE(a.path.empty());
+  EXPECT_EQ(a.path.front(), sc.start);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(replay(sc, a.path).served_count, a.info.at("greedy_served").get<int>());
 }
 
 TEST(Td3Planner, VariantsDifferOnlyInRho) {
@@ -52,6 +74,9 @@ TEST(Td3Planner, BadParametersAreNamed) {
   auto p = make_planner("td3");
   EXPECT_THROW(p->set_params({{"episodes", 0}}), InputError);
   EXPECT_THROW(p->set_params({{"select", "worst"}}), InputError);
+  EXPECT_THROW(p->set_params({{"reward_form", "sum"}}), InputError);
+  EXPECT_THROW(p->set_params({{"heading_noise", "bounce"}}), InputError);
+  EXPECT_THROW(p->set_params({{"random_start", 1.5}}), InputError);
   p->set_params({{"hidden", "64,x"}, {"episodes", 1}, {"progress", false}});
   const Channel ch(preset("paper-calibrated"));
   const Scenario sc = make_scenario(ch, 3, ch.optimal_altitude(), 1);

@@ -5,7 +5,7 @@
 namespace uavvlc::td3 {
 
 PheromoneEnv::PheromoneEnv(const Scenario& s, const PheromoneReward& r, int step_cap)
-    : m_(s), rw_(r), step_cap_(step_cap), I_(s.gu_count()), rsv_(s.service_radius_m), rrx_(s.reception_radius_m),
+    : sc_(s), m_(s), rw_(r), step_cap_(step_cap), I_(s.gu_count()), rsv_(s.service_radius_m), rrx_(s.reception_radius_m),
       d_prev_(s.gus.size()), d_now_(s.gus.size()) {}
 
 double PheromoneEnv::heading(float a0) { return M_PI * (static_cast<double>(a0) + 1.0); }
@@ -31,9 +31,17 @@ void PheromoneEnv::observe(VecF& s) const {
   s(2 * I_ + 2) = static_cast<float>(r_tanh(zeta_));
 }
 
+void PheromoneEnv::reset(VecF& state, Vec2 start) {
+  Scenario moved = sc_;
+  moved.start = start;
+  m_ = Mission(moved);
+  reset(state);
+}
+
 void PheromoneEnv::reset(VecF& state) {
   m_.reset();  // slot 0 (the start) is evaluated: GUs under the start are served there
   zeta_ = 0.0;
+  level_prev_ = r_tanh(0.0);
   distances(d_prev_);
   observe(state);
 }
@@ -50,11 +58,13 @@ EnvStep PheromoneEnv::step(const VecF& a, VecF& next_state) {
   if (out.slot.refused) z -= rw_.P_ob;
   zeta_ = z;
   d_prev_.swap(d_now_);
-  // Eq. (6).
-  double r = r_tanh(zeta_);
+  // Eq. (6), as printed (level) or as its change (difference).
+  const double level = r_tanh(zeta_);
+  double r = rw_.difference ? level - level_prev_ : level;
+  level_prev_ = level;
   if (out.slot.complete) {
     out.terminal = true;
-    if (m_.distance() > 0.0) r += 1.0 / m_.distance();
+    if (m_.distance() > 0.0) r += rw_.kappa_r_dis / m_.distance();
   }
   out.reward = static_cast<float>(r);
   out.truncated = !out.terminal && m_.slots() >= step_cap_;

@@ -16,6 +16,8 @@
 //  approaching). Reward, Eq. (6): r_n = r_tanh(zeta_n) (+ r_dis = 1 / sum d_n in the
 //  slot that completes the mission), r_tanh(z) = 2 / (1 + exp(-z / (I kappa_cov))) - 1.
 //  The original reward (td3-plain) is rho = 0; "large extra reward" is a large rho.
+//  Deviation (option reward_form = difference): r_n = r_tanh(zeta_n) - r_tanh(zeta_{n-1})
+//  (+ kappa_r_dis r_dis at completion) instead of the level r_tanh(zeta_n).
 #include <vector>
 
 #include "env/mission.hpp"
@@ -27,7 +29,12 @@ struct PheromoneReward {
   double kappa_cov = 1.0;   // pheromone per GU served
   double kappa_dis = 0.02;  // fixed pheromone loss per slot
   double rho = 0.1;         // kappa_con scale per metre approached inside the reception annulus
-  double P_ob = 0.05;       // penalty of a move refused by the boundary rule
+  double P_ob = 0.5;        // penalty of a move refused by the boundary rule (measured: 0.05 lets greedy policies stall at the boundary)
+  // Eq. (6) as printed pays the level r_tanh(zeta_n) every slot ("level"); "difference"
+  // pays its change r_tanh(zeta_n) - r_tanh(zeta_{n-1}), so the undiscounted return
+  // telescopes to the final shaped pheromone and finishing sooner is better.
+  bool difference = false;
+  double kappa_r_dis = 1.0;  // scale of r_dis = 1 / sum d_n at completion (paper: 1)
 };
 
 struct EnvStep {
@@ -47,6 +54,8 @@ class PheromoneEnv {
   static double speed_frac(float a1);  // [-1, 1] -> [0, 1]
 
   void reset(VecF& state);  // Algorithm 1 line 4: s_0 and zeta_0 = 0
+  // The same from another start position (exploring starts, training only).
+  void reset(VecF& state, Vec2 start);
   EnvStep step(const VecF& action, VecF& next_state);
 
   const Mission& mission() const { return m_; }
@@ -58,11 +67,12 @@ class PheromoneEnv {
   void observe(VecF& state) const;
   void distances(std::vector<double>& d) const;
 
+  Scenario sc_;
   Mission m_;
   PheromoneReward rw_;
   int step_cap_, I_;
   double rsv_, rrx_;  // service and reception radii
-  double zeta_ = 0.0;
+  double zeta_ = 0.0, level_prev_ = 0.0;  // zeta_n and r_tanh(zeta_{n-1})
   std::vector<double> d_prev_, d_now_;
 };
 

@@ -78,6 +78,13 @@ Rollout greedy_rollout(const Mlp& actor, PheromoneEnv& env) {
   return r;
 }
 
+// [-1, 1] is one turn of the heading (theta = pi (a + 1)): wrap a into it.
+float wrap_unit(float a) {
+  float u = std::fmod(a + 1.0f, 2.0f);
+  if (u < 0.0f) u += 2.0f;
+  return u - 1.0f;
+}
+
 // Better greedy result: more GUs served, then shorter.
 bool better(const Rollout& a, const Rollout& b) {
   if (a.served != b.served) return a.served > b.served;
@@ -123,6 +130,15 @@ class Td3Planner final : public Planner {
         {"kappa_dis", r.kappa_dis, 0, 1e9, {}, "pheromone lost per slot, Eq. (12)"},
         {"rho", rho_, 0, 1e9, {}, "kappa_con = rho (d_{i,n-1} - d_{i,n}) in the reception annulus, Eqs. (12)-(13)"},
         {"P_ob", r.P_ob, 0, 1e9, {}, "pheromone penalty of a move refused at the area's boundary"},
+        {"reward_form", "difference", 0, 0, {"difference", "level"},
+         "Eq. (6): level pays r_tanh(zeta_n) every slot (as printed); difference pays r_tanh(zeta_n) - "
+         "r_tanh(zeta_{n-1}) (deviation, default)"},
+        {"kappa_r_dis", r.kappa_r_dis, 0, 1e9, {}, "scale of r_dis = 1 / (distance flown) at completion (paper: 1)"},
+        {"warmup", h.learning_starts, 0, 1e9, {},
+         "uniformly random actions for the first N transitions (TD3's start_timesteps), then pi(s) + noise"},
+        {"expl_schedule", "episode", 0, 0, {"episode", "budget"},
+         "noise std = expl_noise * expl_decay^k: k = episode (paper), or k = episode * 8000 / episodes "
+         "(the paper's N_max = 8000 schedule compressed to the budget)"},
         {"expl_noise", 0.6, 0, 10, {}, "exploration noise std at episode 0 (paper: N(0, 0.36))"},
         {"expl_decay", 0.999, 0, 1, {}, "per-episode decay of the exploration std (paper's sigma)"},
         {"batch", h.batch, 1, 65536, {}, "mini-batch |B|"},
@@ -134,7 +150,11 @@ class Td3Planner final : public Planner {
         {"policy_noise", static_cast<double>(h.policy_noise), 0, 10, {}, "target policy smoothing std"},
         {"noise_clip", static_cast<double>(h.noise_clip), 0, 10, {}, "target policy smoothing clip"},
         {"policy_delay", h.policy_delay, 1, 1000, {}, "critic updates per actor / target update"},
-        {"eval_every", 10, 1, 1e6, {}, "greedy evaluation every K episodes (learning curve)"},
+        {"heading_noise", "clip", 0, 0, {"clip", "wrap"},
+         "exploration noise on the heading a_0: clip to [-1, 1] like the speed (TD3), or wrap around the circle (measured: explores less far)"},
+        {"random_start", 0.0, 0, 1, {},
+         "fraction of training episodes started at a uniform random position (exploring starts; paper: 0)"},
+        {"eval_every", 1, 1, 1e6, {}, "greedy evaluation every K episodes (learning curve)"},
         {"select", "best", 0, 0, {"best", "final"},
          "planned path: greedy roll-out of the best-evaluated policy snapshot, or of the final policy"},
         {"progress", true, 0, 0, {}, "progress bar on stderr while training (only when stderr is a terminal)"},
@@ -160,9 +180,15 @@ class Td3Planner final : public Planner {
     rw.kappa_dis = param<double>("kappa_dis");
     rw.rho = param<double>("rho");
     rw.P_ob = param<double>("P_ob");
+    rw.difference = param<std::string>("reward_form") == "difference";
+    rw.kappa_r_dis = param<double>("kappa_r_dis");
+    const long long warmup = param<int>("warmup");
+    const double decay_scale = param<std::string>("expl_schedule") == "budget" ? 8000.0 / param<int>("episodes") : 1.0;
     const int episodes = param<int>("episodes"), step_cap = param<int>("step_cap");
     const int eval_every = param<int>("eval_every");
     const double noise0 = param<double>("expl_noise"), decay = param<double>("expl_decay");
+    const double start_mix = param<double>("random_start");
+    const bool wrap_heading = param<std::string>("heading_noise") == "wrap";
     const bool best_select = param<std::string>("select") == "best";
     const bool bar = param<bool>("progress") && isatty(STDERR_FILENO);
 
@@ -170,7 +196,7 @@ class Td3Planner final : public Planner {
     Td3Agent agent(env.state_dim(), env.action_dim(), h, mix_seed(seed, 0xA6E));
     Rng explore(mix_seed(seed, 0xE8));
 
-    nlohmann::json ep_return = nlohmann::json::array(), ep_len = nlohmann::json::array(),
+    nlohmann::json ep_index = nlohmann::json::array(), ep_return = nlohmann::json::array(), ep_len = nlohmann::json::array(),
                    ep_served = nlohmann::json::array(), evals = nlohmann::json::array();
     std::vector<double> returns;
     Mlp best_actor = agent.actor();
@@ -178,21 +204,38 @@ class Td3Planner final : public Planner {
     bool have_best = false, stopped = false;
     int best_episode = 0, first_served_all = -1;
     VecF s, s2, a(2);
+    long long transitions = 0;
     int ep = 0;
     for (; ep < episodes; ++ep) {
       if (stop()) {
         stopped = true;
         break;
       }
-      const double sigma = noise0 * std::pow(decay, ep);
-      env.reset(s);
+      const double sigma = noise0 * std::pow(decay, ep * decay_scale);
+      // Exploring starts (deviation, default off): a training episode from a uniform
+      // random position; the planned roll-out always starts at the scenario's start.
+      if (start_mix > 0.0 && explore.uniform() < start_mix)
+        env.reset(s, {explore.uniform(0.0, sc.area_m), explore.uniform(0.0, sc.area_m)});
+      else
+        env.reset(s, sc.start);
       double ret = 0.0;
       bool done = env.mission().complete();
       while (!done) {
-        // Algorithm 1 line 6: a_n = pi(s_n) + sigma eps, kept inside the action box.
-        const VecF& pi = agent.act(s);
-        for (int k = 0; k < 2; ++k)
-          a(k) = std::clamp(pi(k) + static_cast<float>(sigma * explore.normal()), -1.0f, 1.0f);
+        if (transitions < warmup) {
+          // TD3's start_timesteps: uniform random actions until learning starts.
+          for (int k = 0; k < 2; ++k) a(k) = static_cast<float>(2.0 * explore.uniform() - 1.0);
+        } else {
+          // Algorithm 1 line 6: a_n = pi(s_n) + sigma eps, kept inside the action box.
+          const VecF& pi = agent.act(s);
+          a(0) = pi(0) + static_cast<float>(sigma * explore.normal());
+          a(1) = std::clamp(pi(1) + static_cast<float>(sigma * explore.normal()), -1.0f, 1.0f);
+          // a_0 is the heading, an angle. Default: clipped like the speed, as TD3 does
+          // (noisy headings pile up at a_0 = +-1, both due east, which keeps exploring
+          // flights straight). Option: wrap around the circle (measured: explores less far).
+          if (wrap_heading) a(0) = wrap_unit(a(0));
+          else a(0) = std::clamp(a(0), -1.0f, 1.0f);
+        }
+        ++transitions;
         const EnvStep st = env.step(a, s2);
         agent.remember(s, a, st.reward, s2, st.terminal);
         if (agent.ready()) agent.update();
@@ -201,6 +244,7 @@ class Td3Planner final : public Planner {
         done = st.terminal || st.truncated;
       }
       returns.push_back(ret);
+      ep_index.push_back(ep + 1);
       ep_return.push_back(ret);
       ep_len.push_back(env.steps());
       ep_served.push_back(env.mission().served_count());
@@ -258,7 +302,8 @@ class Td3Planner final : public Planner {
         {"greedy_distance_m", chosen.distance_m},
         {"final_policy", {{"served", final_r.served}, {"complete", final_r.complete}, {"distance_m", final_r.distance_m}}},
         {"learning_curve",
-         {{"episode_return", ep_return},
+         {{"episode", ep_index},
+          {"episode_return", ep_return},
           {"episode_length", ep_len},
           {"served", ep_served},
           {"eval_every", eval_every},
