@@ -7,6 +7,8 @@
 // code 2 in bench_all). Any other exception, crash or sanitizer report is a bug.
 #include <cstddef>
 #include <cstdint>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,7 +16,9 @@
 #include "bench/lib/config.hpp"
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
+#include "env/cetsp_instance.hpp"
 #include "env/channel.hpp"
+#include "env/mission.hpp"
 #include "env/errors.hpp"
 
 namespace uavvlc::fuzz {
@@ -54,10 +58,21 @@ inline void list_input(const std::uint8_t* data, std::size_t size) {
   }
 }
 
-// Hook for the CETSP instance parser (env/cetsp_instance.*, another branch): add
-//   inline void instance_input(const std::uint8_t* data, std::size_t size) { ... }
-// calling its parse function and catching InputError only, plus fuzz/fuzz_instance.cpp
-// (a copy of fuzz/fuzz_config.cpp calling it) and a corpus folder fuzz/corpus/instance.
-// CMake builds every fuzz/*.cpp as its own libFuzzer binary; no CMake edit needed.
+// A CETSP instance file (env/cetsp_instance.*): bytes -> parse -> a Scenario that the
+// mission simulator accepts (the start and every centre inside the area).
+inline void instance_input(const std::uint8_t* data, std::size_t size) {
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  try {
+    const CetspInstance inst = parse_cetsp_instance(in, "fuzz", 2.0);
+    const Scenario& s = inst.scenario;
+    if (!(s.service_radius_m > 0) || s.gus.empty() || !(s.area_m > 0)) throw std::logic_error("bad scenario accepted");
+    auto inside = [&](Vec2 p) { return p.x >= 0 && p.y >= 0 && p.x <= s.area_m && p.y <= s.area_m; };
+    if (!inside(s.start)) throw std::logic_error("start outside the area");
+    for (const auto& g : s.gus)
+      if (!inside(g)) throw std::logic_error("centre outside the area");
+    if (s.gus.size() <= 64) (void)replay(s, {s.start, s.gus.front()});
+  } catch (const InputError&) {
+  }
+}
 
 }  // namespace uavvlc::fuzz

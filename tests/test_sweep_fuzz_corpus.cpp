@@ -38,3 +38,5 @@ TEST(SweepFuzzCorpus, BodiesRejectWithInputErrorOnly) {
                               std::string("\x02" "99999999/1", 11)})
     EXPECT_NO_THROW(uavvlc::fuzz::list_input(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()));
 }
+
+TEST(SweepFuzzCorpus, InstanceParser) { replay("instance", uavvlc::fuzz::instance_input); }

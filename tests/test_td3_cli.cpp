@@ -24,7 +24,7 @@ TEST(Td3Cli, EpisodesFlagReachesEveryVariantAndTheJson) {
   ASSERT_EQ(doc["runs"].size(), 2u);
   for (const auto& run : doc["runs"]) {
     EXPECT_EQ(run["info"]["learning_curve"]["episode_return"].size(), 3u);
-    EXPECT_TRUE(run["info"].contains("train_wall_s"));
+    EXPECT_TRUE(run["info"].contains("train_time_s"));
     EXPECT_TRUE(run.contains("served_all"));
   }
   fs::remove_all(dir);

@@ -38,7 +38,7 @@ TEST(Td3Planner, ReplayAgreesAndSameSeedSamePath) {
     EXPECT_EQ(lc.at("episode").back().get<int>(), 12);
     EXPECT_EQ(lc.at("greedy_eval").size(), 3u);
     EXPECT_GT(a.info.at("updates").get<int>(), 0);
-    EXPECT_GE(a.info.at("train_wall_s").get<double>(), 0.0);
+    EXPECT_GE(a.info.at("train_time_s").get<double>(), 0.0);
     EXPECT_TRUE(a.info.contains("convergence_episode"));
   }
 }

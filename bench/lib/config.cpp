@@ -50,7 +50,7 @@ nlohmann::json profile_json(const std::string& name) {
     return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3"}}, {"gu_counts", {10, 15, 20, 25, 30}},
                        {"altitudes", {"opt"}}, {"seeds", 3}}},
             // td3: a small training budget (README: measured cost and success rate).
-            {"planners", {{"td3", {{"episodes", 150}}}}}};
+            {"planners", {{"td3", {{"episodes", 150}}}, {"td3-plain", {{"episodes", 150}}}, {"td3-large", {{"episodes", 150}}}}}};
   if (name == "paper")
     return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3", "td3-plain", "td3-large"}},
                        {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}}, {"seeds", 10}}},

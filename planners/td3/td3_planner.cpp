@@ -285,7 +285,7 @@ class Td3Planner final : public Planner {
     const int conv = convergence_episode(returns, window);
     out.info = {
         {"episodes_run", ep},
-        {"train_wall_s", train_s},
+        {"train_time_s", train_s},
         {"updates", agent.updates()},
         {"transitions", agent.buffer().size()},
         {"state_dim", env.state_dim()},
