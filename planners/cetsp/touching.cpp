@@ -247,13 +247,7 @@ double order_dual_bound(Vec2 start, const std::vector<Disk>& disks, const std::v
     u[k] = L > 1e-12 ? (1.0 / L) * v : last;  // a zero leg: carry the direction through
     last = u[k];
   }
-  double val = -dot(u[0], start);
-  for (std::size_t j = 1; j <= n; ++j) {
-    const Vec2 g = u[j - 1] - (j < legs ? u[j] : Vec2{0, 0});
-    val += dot(g, disks[j - 1].c) - disks[j - 1].r * norm(g);
-  }
-  if (closed) val += dot(u[n], start);
-  return val;
+  return dual_value(start, disks, u, closed);
 }
 
 TouchingResult optimise_touching(Vec2 s, const std::vector<Disk>& disks, bool closed, const TouchingOptions& opt) {
