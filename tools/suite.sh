@@ -29,7 +29,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release ${UAVVLC_CMAKE_ARGS:-
 cmake --build "$build" -j "$(nproc)"
 
 case "$mode" in
-  bench) exec "$build/bench_all" --out "$build/bench_quick.json" "$@" ;;
+  bench) exec "$build/bench_all" --threads "$(nproc)" --out "$build/bench_quick.json" "$@" ;;
   test) exec ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@" ;;
   build) ;;
 esac
