@@ -112,6 +112,17 @@ CetspInstance parse_cetsp_instance(std::istream& in, const std::string& name, do
     hi_x = std::max(hi_x, r.v[0]);
     hi_y = std::max(hi_y, r.v[1]);
   }
+  // The same bounds as the env's area: D_m <= 1e6 m and at most 1e6 slots of d_max across it.
+  const double extent = std::max(hi_x - lo_x, hi_y - lo_y);
+  if (!(extent <= 1e6))
+    throw InputError("instance " + name + ": coordinates span " + std::to_string(extent) +
+                     " m: must be at most 1e6 m (the env's D_m range)");
+  if (extent / d_max_m > 1e6)
+    throw InputError("instance " + name + ": span / d_max_m = " + std::to_string(extent / d_max_m) +
+                     " is out of range: must be <= 1e6 slots across the area");
+  if (!(rows[0].v[3] <= 1e6))
+    throw InputError("instance " + name + ": radius = " + std::to_string(rows[0].v[3]) +
+                     " is out of range: must be in (0, 1e6]");
   inst.offset = {lo_x, lo_y};
   Scenario& s = inst.scenario;
   s.area_m = std::max({hi_x - lo_x, hi_y - lo_y, 1e-9});

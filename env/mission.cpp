@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "env/errors.hpp"
 
 namespace uavvlc {
 namespace {
@@ -123,7 +126,10 @@ ReplayResult replay(const Scenario& s, const Path& path) {
       from = wp;
       continue;
     }
-    const int k = static_cast<int>(std::ceil(len / s.d_max_m - 1e-12));
+    const double slots_needed = std::ceil(len / s.d_max_m - 1e-12);
+    if (!(slots_needed <= 1e9))  // also catches inf and NaN from a malformed path
+      throw InputError("replay: a path segment of " + std::to_string(len) + " m needs more than 1e9 slots of d_max");
+    const int k = static_cast<int>(slots_needed);
     for (int j = 1; j <= k && !m.complete(); ++j) {
       const Vec2 target = j == k ? wp : from + (static_cast<double>(j) / k) * (wp - from);
       const SlotOutcome o = m.move(target - m.position());

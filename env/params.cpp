@@ -79,6 +79,9 @@ EnvParams preset(const std::string& name) {
 
 void validate(const EnvParams& p) {
   for (const auto& f : fields()) check_range(f, get_value(p, f), "env");
+  if (p.D_m / p.d_max_m > 1e6)
+    throw InputError("env.D_m / env.d_max_m = " + fmt(p.D_m / p.d_max_m) +
+                     " is out of range: must be <= 1e6 (slots needed to cross the area)");
   if (p.start_x_m > p.D_m || p.start_y_m > p.D_m)
     throw InputError("env.start_x_m/start_y_m = (" + fmt(p.start_x_m) + ", " + fmt(p.start_y_m) +
                      ") is out of range: the start must lie in [0, D_m] = [0, " + fmt(p.D_m) + "]");

@@ -118,6 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--set env.C_th_bps_hz=NaN", "env.C_th_bps_hz has the wrong type"},
                       BadInput{"--set env.C_th_bps_hz=1e999", "env.C_th_bps_hz has the wrong type"},
                       BadInput{"--set env.d_max_m=0", "env.d_max_m"},
+                      BadInput{"--set env.d_max_m=1e-5", "env.D_m / env.d_max_m"},
                       BadInput{"--set env.K_up=1.5", "env.K_up"},
                       BadInput{"--set env.D_m=-10", "env.D_m"},
                       BadInput{"--set planners.scan.bogus=1", "planners.scan.bogus"},

@@ -58,6 +58,10 @@ TEST(CetspInstance, MalformedInputNamesLineAndField) {
   EXPECT_NE(error_of("1 2 0 1 1\n//Depot is 1, 2\n").find("line 2: depot must be"), std::string::npos);
   EXPECT_NE(error_of("1 2 0 1 1\n" + depot + depot).find("second depot"), std::string::npos);
   EXPECT_EQ(error_of("1 2 0 1 1\n" + depot), "");
+  // Found by fuzz_instance: spans beyond the env's area range overflowed the replay's slot count.
+  EXPECT_NE(error_of("1e308 1e308 0 1 1\n//Depot is 1e308, -1e308, 0\n").find("span"), std::string::npos);
+  EXPECT_NE(error_of("2e6 0 0 1 1\n" + depot).find("at most 1e6 m"), std::string::npos);
+  EXPECT_NE(error_of("1 2 0 1e7 1\n" + depot).find("radius"), std::string::npos);
 }
 
 TEST(CetspInstance, BenchAllRunsAnInstanceWithGap) {

@@ -71,3 +71,10 @@ TEST(Params, DescribeListsEveryField) {
   const auto lines = describe_env_fields();
   EXPECT_EQ(lines.size(), json(EnvParams{}).size());
 }
+
+TEST(Params, RejectsAnAreaTooManySlotsAcross) {
+  // d_max = 1e-5 m over D = 100 m: 1e7 slots across (found while fuzzing the replay).
+  const auto msg = error_of({{"d_max_m", 1e-5}});
+  EXPECT_NE(msg.find("env.D_m / env.d_max_m"), std::string::npos) << msg;
+  EXPECT_EQ(error_of({{"d_max_m", 1e-4}}), "");  // exactly 1e6 slots: allowed
+}
