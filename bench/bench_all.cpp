@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <regex>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,17 @@
 using namespace uavvlc;
 
 namespace {
+
+// CLI11 parsing with the suite's exit codes: --help exits 0, any parse error 2.
+std::optional<int> parse_cli(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  return std::nullopt;
+}
 
 // --set KEY=VALUE, e.g. env.C_th_bps_hz=10 or planners.scan.margin=0.01.
 nlohmann::json set_patch(const std::string& kv) {
@@ -88,12 +100,7 @@ int run(int argc, char** argv) {
   app.add_option("--resume", resume_file, "skip the cells already in this (partial or shard) output of the same config");
   app.add_option("--ompl-log", ompl_prefix, "also write OMPL benchmark logs PREFIX.I<I>.h<h>.log (one per experiment)");
   app.add_option("--checkpoint", checkpoint_s, "write the finished runs to --out every S seconds while running (0: off)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  if (const auto rc = parse_cli(app, argc, argv)) return *rc;
   if (list) {
     for (const auto& n : planner_names()) {
       auto p = make_planner(n);
@@ -106,14 +113,15 @@ int run(int argc, char** argv) {
 
   // Precedence: profile < --config file < command-line flags.
   BenchConfig cfg;
+  nlohmann::json file;  // read once: its profile picks the base, its keys go on top
   if (!config_file.empty()) {
-    const auto file = read_json_file(config_file, "--config");  // bench/lib/runner.hpp
+    file = read_json_file(config_file, "--config");  // bench/lib/runner.hpp
     if (file.contains("profile") && file["profile"].is_string() && app.count("--profile") == 0)
       profile = file["profile"].get<std::string>();
   }
   cfg.profile = profile;
   merge_config(cfg, profile_json(profile));
-  if (!config_file.empty()) merge_config(cfg, read_json_file(config_file, "--config"));
+  if (!config_file.empty()) merge_config(cfg, file);
   cfg.profile = profile;
   if (!preset_name.empty()) merge_config(cfg, {{"preset", preset_name}});
   if (!planners.empty()) cfg.sweep.planners = parse_name_list(planners);
@@ -177,12 +185,7 @@ int run_merge(int argc, char** argv) {
   app.add_option("IN", inputs, "shard documents (--shard 1/N .. N/N), any order")->required();
   app.add_option("--ompl-log", ompl_prefix, "also write OMPL benchmark logs PREFIX.I<I>.h<h>.log");
   app.add_flag("--quiet", quiet, "no table on stdout");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  if (const auto rc = parse_cli(app, argc, argv)) return *rc;
   check_writable(out);
   if (!ompl_prefix.empty()) check_writable(ompl_prefix + ".log", "--ompl-log");
   std::vector<nlohmann::json> docs;
