@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "env/channel.hpp"
 #include "planners/td3/pheromone_env.hpp"
@@ -142,4 +143,108 @@ TEST(Td3Env, DifferenceFormTelescopesToTheFinalPheromone) {
   EXPECT_NEAR(ret, env.r_tanh(env.zeta()) + 10.0 / 8.0, 1e-5);
   // zeta: 3 slots of +0.2 approach (20.5 -> 14.5) and the serving slot, minus 4 kappa_dis.
   EXPECT_NEAR(env.zeta(), 3 * 0.2 + 1.0 - 4 * 0.02, 1e-9);
+}
+
+// action = vector: heading atan2(a_1, a_0), speed min(1, |a|); no seam due east.
+TEST(Td3Env, VectorActionIsAPlanarDirectionAndSpeed) {
+  const Scenario sc = two_gus();
+  Encoding enc;
+  enc.vector_action = true;
+  PheromoneEnv env(sc, {}, 100, enc), angle(sc, {}, 100);
+  VecF a(2);
+  a << 0.0f, 0.5f;  // north at half speed
+  auto [th, v] = env.command(a);
+  EXPECT_NEAR(th, M_PI / 2, 1e-12);
+  EXPECT_NEAR(v, 0.5, 1e-7);
+  a << -1.0f, -1.0f;  // south-west, |a| = sqrt 2 clipped to full speed
+  std::tie(th, v) = env.command(a);
+  EXPECT_NEAR(th, -3 * M_PI / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(v, 1.0);
+  a << 0.0f, 0.0f;  // hover
+  EXPECT_DOUBLE_EQ(env.command(a).second, 0.0);
+  // Headings just either side of east are neighbouring actions (the angle encoding puts
+  // them at a_0 = -1 and a_0 = +1).
+  a << 1.0f, 0.01f;
+  const double up = env.command(a).first;
+  a << 1.0f, -0.01f;
+  EXPECT_NEAR(up - env.command(a).first, 0.02, 1e-4);
+  // The paper's angle encoding is unchanged by default.
+  a << 0.0f, 1.0f;
+  EXPECT_NEAR(angle.command(a).first, M_PI, 1e-12);
+  EXPECT_DOUBLE_EQ(angle.command(a).second, 1.0);
+  // A step moves the UAV as commanded: east at full speed from (50, 50).
+  VecF s, s2;
+  env.reset(s);
+  a << 1.0f, 0.0f;
+  env.step(a, s2);
+  EXPECT_NEAR(env.mission().position().x, 52.0, 1e-9);
+  EXPECT_NEAR(env.mission().position().y, 50.0, 1e-9);
+}
+
+// nearest_k: relative positions of the k nearest unserved GUs, nearest first, with a
+// presence flag; zeros once fewer than k remain.
+TEST(Td3Env, NearestKFeaturesListUnservedGusNearestFirst) {
+  Scenario sc = two_gus();
+  sc.gus = {{50 + 30, 50}, {50, 50 + 14.5}, {10, 90}};  // GU 1 is served after one slot north
+  Encoding enc;
+  enc.nearest_k = 3;
+  PheromoneEnv env(sc, {}, 100, enc);
+  VecF s, s2;
+  env.reset(s);
+  ASSERT_EQ(env.state_dim(), 2 * 3 + 3 + 9);
+  ASSERT_EQ(s.size(), env.state_dim());
+  const int f = 2 * 3 + 3;
+  EXPECT_FLOAT_EQ(s(f + 0), 0.0f);  // GU 1: (0, +14.5) / 100
+  EXPECT_FLOAT_EQ(s(f + 1), 0.145f);
+  EXPECT_FLOAT_EQ(s(f + 2), 1.0f);
+  EXPECT_FLOAT_EQ(s(f + 3), 0.30f);  // GU 0
+  EXPECT_FLOAT_EQ(s(f + 4), 0.0f);
+  EXPECT_FLOAT_EQ(s(f + 6), -0.40f);  // GU 2
+  EXPECT_FLOAT_EQ(s(f + 7), 0.40f);
+  VecF a(2);
+  a(0) = -0.5f;  // theta = pi (a_0 + 1) = pi / 2: north
+  a(1) = 1.0f;
+  env.step(a, s2);
+  ASSERT_TRUE(env.mission().served(1));
+  EXPECT_FLOAT_EQ(s2(f + 0), 0.30f);  // GU 0 is now the nearest unserved
+  EXPECT_FLOAT_EQ(s2(f + 1), -0.02f);
+  EXPECT_FLOAT_EQ(s2(f + 5), 1.0f);   // GU 2 second
+  EXPECT_FLOAT_EQ(s2(f + 6), 0.0f);   // third slot empty
+  EXPECT_FLOAT_EQ(s2(f + 7), 0.0f);
+  EXPECT_FLOAT_EQ(s2(f + 8), 0.0f);
+}
+
+// rho_guide: potential-based shaping on g = max(0, nearest unserved distance - reception
+// radius). It pays for approaching an isolated GU and, summed over a mission, depends
+// only on the start.
+TEST(Td3Env, GuideShapingIsPotentialBased) {
+  Scenario sc = two_gus();
+  sc.start = {10, 10};
+  sc.gus = {{10 + 40, 10}};  // 40 m east: g_0 = 40 - 22.516
+  PheromoneReward rw;
+  rw.rho = 0.0;
+  rw.kappa_dis = 0.0;
+  rw.rho_guide = 0.5;
+  PheromoneEnv env(sc, rw, 1000);
+  VecF s, s2, a(2);
+  env.reset(s);
+  const double g0 = 40.0 - sc.reception_radius_m;
+  a << 1.0f, 1.0f;  // angle encoding: heading 2 pi (east), full speed
+  env.step(a, s2);
+  EXPECT_NEAR(env.zeta(), 0.5 * 2.0, 1e-9);  // 2 m closer, still beyond reception
+  a << 0.0f, 1.0f;                          // west: the gain is given back
+  env.step(a, s2);
+  EXPECT_NEAR(env.zeta(), 0.0, 1e-9);
+  // A detour north, then straight to the GU: the shaping sums to rho_guide g_0.
+  a << -0.5f, 1.0f;
+  for (int k = 0; k < 5; ++k) env.step(a, s2);
+  EnvStep st;
+  for (int k = 0; k < 200 && !st.terminal; ++k) {
+    const Vec2 p = env.mission().position(), d = sc.gus[0] - p;
+    a(0) = static_cast<float>(std::atan2(d.y, d.x) / M_PI - 1.0);
+    if (a(0) < -1.0f) a(0) += 2.0f;
+    st = env.step(a, s2);
+  }
+  ASSERT_TRUE(st.terminal);
+  EXPECT_NEAR(env.zeta(), 0.5 * g0 + 1.0, 1e-9);  // shaping + kappa_cov for the one GU served
 }

@@ -18,6 +18,19 @@
 //  The original reward (td3-plain) is rho = 0; "large extra reward" is a large rho.
 //  Deviation (option reward_form = difference): r_n = r_tanh(zeta_n) - r_tanh(zeta_{n-1})
 //  (+ kappa_r_dis r_dis at completion) instead of the level r_tanh(zeta_n).
+//  Deviation (option rho_guide > 0): zeta also gains rho_guide (g_{n-1} - g_n) with
+//  g_n = max(0, min over unserved i of d_{i,n} - reception radius) (0 once all are
+//  served): potential-based shaping (Ng, Harada, Russell 1999) that speaks only where
+//  kappa_con is silent, so isolated GUs are not invisible. Its sum over a mission is
+//  rho_guide g_0 whatever the path, so it favours no tour over another.
+//  Deviation (option nearest_k > 0): the state also carries, for the k nearest unserved
+//  GUs (nearest first), (x_j - x_n) / D, (y_j - y_n) / D and a presence flag (0 and
+//  zeros once fewer than k remain): 3k more floats. The paper's state has only the
+//  absolute position, so a policy must memorise where every GU is.
+//  Deviation (option vector_action): the action is a planar vector, heading
+//  atan2(a_1, a_0) and speed fraction min(1, |a|). The paper's angle a_0 has its seam
+//  due east (a_0 = -1 and +1 are the same heading), where a tanh output saturates.
+#include <utility>
 #include <vector>
 
 #include "env/mission.hpp"
@@ -35,6 +48,13 @@ struct PheromoneReward {
   // telescopes to the final shaped pheromone and finishing sooner is better.
   bool difference = false;
   double kappa_r_dis = 1.0;  // scale of r_dis = 1 / sum d_n at completion (paper: 1)
+  double rho_guide = 0.0;    // kappa_con for the nearest unserved GU when none is in reception (paper: 0)
+};
+
+// How states and actions are encoded for the networks.
+struct Encoding {
+  int nearest_k = 0;           // relative vectors of the k nearest unserved GUs (paper: 0)
+  bool vector_action = false;  // heading = atan2(a_1, a_0), speed = min(1, |a|) (paper: false)
 };
 
 struct EnvStep {
@@ -46,12 +66,14 @@ struct EnvStep {
 
 class PheromoneEnv {
  public:
-  PheromoneEnv(const Scenario& s, const PheromoneReward& r, int step_cap);
+  PheromoneEnv(const Scenario& s, const PheromoneReward& r, int step_cap, Encoding enc = {});
 
-  int state_dim() const { return 2 * I_ + 3; }
+  int state_dim() const { return 2 * I_ + 3 + 3 * k_; }
   static constexpr int action_dim() { return 2; }
   static double heading(float a0);     // [-1, 1] -> [0, 2 pi]
   static double speed_frac(float a1);  // [-1, 1] -> [0, 1]
+  // The slot's (heading, speed fraction) for an action under this encoding.
+  std::pair<double, double> command(const VecF& a) const;
 
   void reset(VecF& state);  // Algorithm 1 line 4: s_0 and zeta_0 = 0
   // The same from another start position (exploring starts, training only).
@@ -66,14 +88,18 @@ class PheromoneEnv {
  private:
   void observe(VecF& state) const;
   void distances(std::vector<double>& d) const;
+  double guide() const;  // g_n of the current state
 
   Scenario sc_;
   Mission m_;
   PheromoneReward rw_;
-  int step_cap_, I_;
+  int step_cap_, I_, k_;
+  bool vector_action_;
+  double guide_prev_ = 0.0;  // g_{n-1}
   double rsv_, rrx_;  // service and reception radii
   double zeta_ = 0.0, level_prev_ = 0.0;  // zeta_n and r_tanh(zeta_{n-1})
   std::vector<double> d_prev_, d_now_;
+  mutable std::vector<int> order_;  // scratch for the nearest-k features
 };
 
 }  // namespace uavvlc::td3

@@ -133,6 +133,13 @@ class Td3Planner final : public Planner {
         {"reward_form", "difference", 0, 0, {"difference", "level"},
          "Eq. (6): level pays r_tanh(zeta_n) every slot (as printed); difference pays r_tanh(zeta_n) - "
          "r_tanh(zeta_{n-1}) (deviation, default)"},
+        {"rho_guide", r.rho_guide, 0, 1e9, {},
+         "deviation: kappa_con for the nearest unserved GU while no unserved GU is within reception (paper: 0)"},
+        {"nearest_k", 0, 0, 64, {},
+         "deviation: the state also holds the relative position of the k nearest unserved GUs (paper: 0)"},
+        {"action", "angle", 0, 0, {"angle", "vector"},
+         "deviation: angle = heading pi (a_0 + 1), speed (a_1 + 1) / 2 (paper); vector = heading atan2(a_1, a_0), "
+         "speed min(1, |a|)"},
         {"kappa_r_dis", r.kappa_r_dis, 0, 1e9, {}, "scale of r_dis = 1 / (distance flown) at completion (paper: 1)"},
         {"warmup", h.learning_starts, 0, 1e9, {},
          "uniformly random actions for the first N transitions (TD3's start_timesteps), then pi(s) + noise"},
@@ -182,6 +189,10 @@ class Td3Planner final : public Planner {
     rw.P_ob = param<double>("P_ob");
     rw.difference = param<std::string>("reward_form") == "difference";
     rw.kappa_r_dis = param<double>("kappa_r_dis");
+    rw.rho_guide = param<double>("rho_guide");
+    Encoding spec;
+    spec.nearest_k = param<int>("nearest_k");
+    spec.vector_action = param<std::string>("action") == "vector";
     const long long warmup = param<int>("warmup");
     const double decay_scale = param<std::string>("expl_schedule") == "budget" ? 8000.0 / param<int>("episodes") : 1.0;
     const int episodes = param<int>("episodes"), step_cap = param<int>("step_cap");
@@ -192,7 +203,7 @@ class Td3Planner final : public Planner {
     const bool best_select = param<std::string>("select") == "best";
     const bool bar = param<bool>("progress") && isatty(STDERR_FILENO);
 
-    PheromoneEnv env(sc, rw, step_cap), eval_env(sc, rw, step_cap);
+    PheromoneEnv env(sc, rw, step_cap, spec), eval_env(sc, rw, step_cap, spec);
     Td3Agent agent(env.state_dim(), env.action_dim(), h, mix_seed(seed, 0xA6E));
     Rng explore(mix_seed(seed, 0xE8));
 
