@@ -62,12 +62,62 @@ TEST(Td3Planner, AlternativeTrainingOptionsStillPlanFromTheStart) {
   EXPECT_EQ(replay(sc, a.path).served_count, a.info.at("greedy_served").get<int>());
 }
 
-TEST(Td3Planner, VariantsDifferOnlyInRho) {
-  const double suitable = make_planner("td3")->params().at("rho").get<double>();
-  const double large = make_planner("td3-large")->params().at("rho").get<double>();
-  EXPECT_EQ(make_planner("td3-plain")->params().at("rho").get<double>(), 0.0);
+// td3, td3-plain, td3-large differ only in the extra reward: rho (kappa_con) and the
+// guide beyond the reception radius; the original reward has neither.
+TEST(Td3Planner, VariantsDifferOnlyInTheExtraReward) {
+  auto td3 = make_planner("td3"), plain = make_planner("td3-plain"), large = make_planner("td3-large");
+  const double suitable = td3->params().at("rho").get<double>();
+  EXPECT_EQ(plain->params().at("rho").get<double>(), 0.0);
+  EXPECT_EQ(plain->params().at("rho_guide").get<double>(), 0.0);
   EXPECT_GT(suitable, 0.0);
-  EXPECT_GT(large, 5 * suitable);
+  EXPECT_GT(large->params().at("rho").get<double>(), 5 * suitable);
+  EXPECT_GT(td3->params().at("rho_guide").get<double>(), 0.0);
+  EXPECT_EQ(large->params().at("rho_guide"), td3->params().at("rho_guide"));
+  auto a = td3->params(), b = plain->params(), c = large->params();
+  for (auto* j : {&a, &b, &c}) {
+    j->erase("rho");
+    j->erase("rho_guide");
+  }
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
+}
+
+// td3-paper: the paper as printed wherever it is specific, with td3's suitable rho.
+TEST(Td3Planner, PaperVariantTurnsEveryDeviationOff) {
+  const auto paper = make_planner("td3-paper")->params(), td3 = make_planner("td3")->params();
+  EXPECT_EQ(paper.at("rho"), td3.at("rho"));
+  EXPECT_EQ(paper.at("action"), "angle");
+  EXPECT_EQ(paper.at("nearest_k"), 0);
+  EXPECT_EQ(paper.at("rho_guide").get<double>(), 0.0);
+  EXPECT_EQ(paper.at("random_start").get<double>(), 0.0);
+  EXPECT_EQ(paper.at("expl_noise").get<double>(), 0.6);
+  EXPECT_EQ(paper.at("reward_form"), "level");
+  EXPECT_EQ(paper.at("warmup"), 0);
+  EXPECT_EQ(paper.at("episodes"), td3.at("episodes"));
+}
+
+// The paper's encodings (angle action, state without GU features, no guide, no
+// exploring starts, noise 0.6) and the defaults both plan from the start,
+// deterministically, with the state size reported.
+TEST(Td3Planner, PaperEncodingAndDefaultEncodingPlan) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 2);
+  const nlohmann::json paper{{"action", "angle"}, {"nearest_k", 0}, {"rho_guide", 0.0}, {"random_start", 0.0},
+                             {"expl_noise", 0.6}};
+  for (const nlohmann::json& enc : {paper, nlohmann::json::object()}) {
+    auto p = make_planner("td3");
+    auto cfg = small_budget();
+    cfg.update(enc);
+    p->set_params(cfg);
+    const int k = p->params().at("nearest_k").get<int>();
+    const auto a = p->solve(sc, 3, TerminationCondition());
+    const auto b = p->solve(sc, 3, TerminationCondition());
+    ASSERT_FALSE(a.path.empty());
+    EXPECT_EQ(a.path.front(), sc.start);
+    EXPECT_EQ(a.path, b.path) << enc.dump();
+    EXPECT_EQ(a.info.at("state_dim").get<int>(), 2 * 5 + 3 + 3 * k) << enc.dump();
+    EXPECT_EQ(replay(sc, a.path).served_count, a.info.at("greedy_served").get<int>());
+  }
 }
 
 TEST(Td3Planner, BadParametersAreNamed) {

@@ -33,7 +33,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 SCHEMA = "uavvlc.bench/1"
 LEARNING_PLANNERS = ["td3-plain", "td3", "td3-large"]  # Fig. 2(c): original, suitable, large reward
-PLANNER_ORDER = ["scan", "greedy-rrt", "aco-rrt", "cetsp", "td3-plain", "td3", "td3-large"]
+PLANNER_ORDER = ["scan", "greedy-rrt", "aco-rrt", "cetsp", "td3-plain", "td3", "td3-large", "td3-paper"]
 TRAJ_PREFERENCE = ["td3", "aco-rrt", "greedy-rrt", "cetsp", "scan"]
 RETURN_KEYS = ["return", "episode_return", "returns", "reward"]
 plt.rcParams["svg.hashsalt"] = "uavvlc"  # reproducible SVG ids

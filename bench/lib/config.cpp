@@ -47,15 +47,17 @@ nlohmann::json profile_json(const std::string& name) {
   // Profiles fix the sweep and budgets. "quick": minutes on 2 cores.
   // "paper": the paper's full sweep and budgets (Sec. IV), hours.
   if (name == "quick")
-    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3"}}, {"gu_counts", {10, 15, 20, 25, 30}},
-                       {"altitudes", {"opt"}}, {"seeds", 3}}},
-            // td3: a small training budget (README: measured cost and success rate).
-            {"planners", {{"td3", {{"episodes", 150}}}, {"td3-plain", {{"episodes", 150}}}, {"td3-large", {{"episodes", 150}}}}}};
+    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3", "td3-paper"}},
+                       {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}}, {"seeds", 3}}},
+            // td3: the planners' default budget of 300 episodes (README: measured cost and success rate).
+            {"planners", {{"td3", {{"episodes", 300}}}, {"td3-plain", {{"episodes", 300}}}, {"td3-large", {{"episodes", 300}}},
+                          {"td3-paper", {{"episodes", 300}}}}}};
   if (name == "paper")
-    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3", "td3-plain", "td3-large"}},
+    return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3", "td3-plain", "td3-large", "td3-paper"}},
                        {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}}, {"seeds", 10}}},
             // N_max = 8000 training episodes per scenario (Sec. IV), hours per run.
-            {"planners", {{"td3", {{"episodes", 8000}}}, {"td3-plain", {{"episodes", 8000}}}, {"td3-large", {{"episodes", 8000}}}}}};
+            {"planners", {{"td3", {{"episodes", 8000}}}, {"td3-plain", {{"episodes", 8000}}}, {"td3-large", {{"episodes", 8000}}},
+                          {"td3-paper", {{"episodes", 8000}}}}}};
   throw InputError("profile = \"" + name + "\" is unknown: must be one of paper, quick");
 }
 

@@ -1,9 +1,12 @@
 // TD3-TDCTM (paper Sec. III, Algorithm 1): TD3 trained on the one scenario with the
 // pheromone-driven reward; the planned trajectory is the greedy roll-out of the
 // learned policy. Three registered variants share this code:
-//   td3        the pheromone reward with the "suitable" rho,
-//   td3-plain  the original reward (rho = 0: no kappa_con term),
-//   td3-large  the "large extra reward" rho.
+//   td3        the pheromone reward with the "suitable" rho (and the guide beyond reception),
+//   td3-plain  the original reward (rho = 0: no kappa_con term, no guide),
+//   td3-large  the "large extra reward" rho (and the same guide),
+//   td3-paper  td3 as printed wherever the paper is specific: the angle action, the state
+//              without GU features, Eq. (6) as a level, no guide, no exploring starts, no
+//              warm-up, noise 0.6 (the README lists what it still has to choose).
 // The planner never scores itself: bench/ replays the roll-out.
 #include <unistd.h>
 
@@ -23,8 +26,16 @@ namespace uavvlc {
 namespace {
 using namespace td3;
 
-// The rho values reported for Fig. 2(c): "suitable" and "large" (per metre approached).
-constexpr double kRhoSuitable = 0.1, kRhoLarge = 2.0;
+// The rho values reported for Fig. 2(c): "suitable" and "large" (per metre approached),
+// and the guide beyond the reception radius (deviation; the original reward has none).
+constexpr double kRhoSuitable = 0.1, kRhoLarge = 2.0, kRhoGuide = 0.05;
+
+// What distinguishes the registered variants: their extra reward and whether the
+// measured deviations (README, "TD3") are on.
+struct Variant {
+  double rho, rho_guide;
+  bool deviations = true;  // vector action, nearest-3 state, exploring starts, noise 1.0, difference, warm-up
+};
 
 std::vector<int> parse_hidden(const std::string& text, const std::string& field) {
   std::vector<int> out;
@@ -116,37 +127,39 @@ int convergence_episode(const std::vector<double>& ret, int& window) {
 
 class Td3Planner final : public Planner {
  public:
-  Td3Planner(std::string name, double rho) : name_(std::move(name)), rho_(rho) {}
+  Td3Planner(std::string name, Variant v) : name_(std::move(name)), v_(v) {}
   std::string name() const override { return name_; }
 
   std::vector<ParamSpec> declared_params() const override {
     const Td3Hyper h;
     const PheromoneReward r;
+    const bool dev = v_.deviations;
     return {
         {"episodes", 300, 1, 1e6, {}, "training episodes N_max (paper: 8000)"},
         {"step_cap", 300, 1, 1e6, {}, "slots per episode before truncation (bootstraps, not terminal)"},
         {"hidden", "64,64", 0, 0, {}, "hidden layer widths of the actor and both critics"},
         {"kappa_cov", r.kappa_cov, 1e-9, 1e9, {}, "pheromone per GU served, Eq. (12)"},
         {"kappa_dis", r.kappa_dis, 0, 1e9, {}, "pheromone lost per slot, Eq. (12)"},
-        {"rho", rho_, 0, 1e9, {}, "kappa_con = rho (d_{i,n-1} - d_{i,n}) in the reception annulus, Eqs. (12)-(13)"},
+        {"rho", v_.rho, 0, 1e9, {}, "kappa_con = rho (d_{i,n-1} - d_{i,n}) in the reception annulus, Eqs. (12)-(13)"},
         {"P_ob", r.P_ob, 0, 1e9, {}, "pheromone penalty of a move refused at the area's boundary"},
-        {"reward_form", "difference", 0, 0, {"difference", "level"},
+        {"reward_form", dev ? "difference" : "level", 0, 0, {"difference", "level"},
          "Eq. (6): level pays r_tanh(zeta_n) every slot (as printed); difference pays r_tanh(zeta_n) - "
          "r_tanh(zeta_{n-1}) (deviation, default)"},
-        {"rho_guide", r.rho_guide, 0, 1e9, {},
-         "deviation: kappa_con for the nearest unserved GU while no unserved GU is within reception (paper: 0)"},
-        {"nearest_k", 0, 0, 64, {},
+        {"rho_guide", v_.rho_guide, 0, 1e9, {},
+         "deviation: potential-based shaping rho_guide (g_{n-1} - g_n), g = max(0, nearest unserved distance - "
+         "reception radius) (paper: 0)"},
+        {"nearest_k", dev ? 3 : 0, 0, 64, {},
          "deviation: the state also holds the relative position of the k nearest unserved GUs (paper: 0)"},
-        {"action", "angle", 0, 0, {"angle", "vector"},
+        {"action", dev ? "vector" : "angle", 0, 0, {"vector", "angle"},
          "deviation: angle = heading pi (a_0 + 1), speed (a_1 + 1) / 2 (paper); vector = heading atan2(a_1, a_0), "
          "speed min(1, |a|)"},
         {"kappa_r_dis", r.kappa_r_dis, 0, 1e9, {}, "scale of r_dis = 1 / (distance flown) at completion (paper: 1)"},
-        {"warmup", h.learning_starts, 0, 1e9, {},
+        {"warmup", dev ? h.learning_starts : 0, 0, 1e9, {},
          "uniformly random actions for the first N transitions (TD3's start_timesteps), then pi(s) + noise"},
         {"expl_schedule", "episode", 0, 0, {"episode", "budget"},
          "noise std = expl_noise * expl_decay^k: k = episode (paper), or k = episode * 8000 / episodes "
          "(the paper's N_max = 8000 schedule compressed to the budget)"},
-        {"expl_noise", 0.6, 0, 10, {}, "exploration noise std at episode 0 (paper: N(0, 0.36))"},
+        {"expl_noise", dev ? 1.0 : 0.6, 0, 10, {}, "exploration noise std at episode 0 (paper: 0.6, N(0, 0.36))"},
         {"expl_decay", 0.999, 0, 1, {}, "per-episode decay of the exploration std (paper's sigma)"},
         {"batch", h.batch, 1, 65536, {}, "mini-batch |B|"},
         {"learning_starts", h.learning_starts, 0, 1e9, {}, "R_th: updates start once |R| > R_th"},
@@ -159,8 +172,8 @@ class Td3Planner final : public Planner {
         {"policy_delay", h.policy_delay, 1, 1000, {}, "critic updates per actor / target update"},
         {"heading_noise", "clip", 0, 0, {"clip", "wrap"},
          "exploration noise on the heading a_0: clip to [-1, 1] like the speed (TD3), or wrap around the circle (measured: explores less far)"},
-        {"random_start", 0.0, 0, 1, {},
-         "fraction of training episodes started at a uniform random position (exploring starts; paper: 0)"},
+        {"random_start", dev ? 0.5 : 0.0, 0, 1, {},
+         "deviation: fraction of training episodes started at a uniform random position (exploring starts; paper: 0)"},
         {"eval_every", 1, 1, 1e6, {}, "greedy evaluation every K episodes (learning curve)"},
         {"select", "best", 0, 0, {"best", "final"},
          "planned path: greedy roll-out of the best-evaluated policy snapshot, or of the final policy"},
@@ -325,13 +338,16 @@ class Td3Planner final : public Planner {
 
  private:
   std::string name_;
-  double rho_;
+  Variant v_;
 };
 
 }  // namespace
 
-std::unique_ptr<Planner> make_td3() { return std::make_unique<Td3Planner>("td3", kRhoSuitable); }
-std::unique_ptr<Planner> make_td3_plain() { return std::make_unique<Td3Planner>("td3-plain", 0.0); }
-std::unique_ptr<Planner> make_td3_large() { return std::make_unique<Td3Planner>("td3-large", kRhoLarge); }
+std::unique_ptr<Planner> make_td3() { return std::make_unique<Td3Planner>("td3", Variant{kRhoSuitable, kRhoGuide}); }
+std::unique_ptr<Planner> make_td3_plain() { return std::make_unique<Td3Planner>("td3-plain", Variant{0.0, 0.0}); }
+std::unique_ptr<Planner> make_td3_large() { return std::make_unique<Td3Planner>("td3-large", Variant{kRhoLarge, kRhoGuide}); }
+std::unique_ptr<Planner> make_td3_paper() {
+  return std::make_unique<Td3Planner>("td3-paper", Variant{kRhoSuitable, 0.0, false});
+}
 
 }  // namespace uavvlc
