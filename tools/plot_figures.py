@@ -9,7 +9,7 @@ repeated across files, same planner/I/altitude/seed, is kept once). What each fi
   fig2a_altitude      runs of a (planner, I) at >= 3 altitudes: distance vs altitude, h* marked
   fig2b_trajectory    a run with `flown_path` and `scenario.gus` (bench_all --record-paths):
                       GUs (triangles), service circle (red), reception circle (black), the path
-  fig2c_learning      runs with `info.learning_curve` (mean and spread over seeds per planner)
+  fig2c_learning      td3-plain, td3, td3-large runs with `info.learning_curve` (mean and spread over seeds)
   fig3_distance_vs_I  runs at h* (derived.h_opt_m): distance vs I per planner, with the lower
                       bound (mean of runs[].lower_bound_m over seeds) where present
 
@@ -299,7 +299,7 @@ def smooth(xs, w):
 
 
 def fig2c(runs, args, out, written, notes, lines):
-    groups, bad = {}, 0
+    groups, bad, others = {}, 0, set()
     for r in runs:
         if "learning_curve" not in r.get("info", {}):
             continue
@@ -307,7 +307,15 @@ def fig2c(runs, args, out, written, notes, lines):
         if c is None:
             bad += 1
             continue
+        if r["planner"] not in LEARNING_PLANNERS:
+            # Fig. 2(c) compares the three reward designs; other planners' returns (td3-paper's
+            # level form of Eq. 6, a user's planner) are on other scales.
+            others.add(r["planner"])
+            continue
         groups.setdefault((r["planner"], r["gu_count"]), []).append((c, r["info"].get("convergence_episode")))
+    if others:
+        notes.append("Fig. 2(c) shows " + ", ".join(LEARNING_PLANNERS) + " only; the learning curves of " +
+                     ", ".join(sorted(others)) + " stay in the JSON (their returns are on other scales).")
     if bad:
         notes.append(f"Fig. 2(c): {bad} run(s) carry an unreadable info.learning_curve; left out.")
     missing = [p for p in LEARNING_PLANNERS if not any(q == p for q, _ in groups)]

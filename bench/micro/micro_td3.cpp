@@ -4,7 +4,9 @@
 // CPU thread at 64x64 and >= 1x at 256x256, on the same machine (README has the numbers).
 #include <benchmark/benchmark.h>
 
+#include "env/channel.hpp"
 #include "env/rng.hpp"
+#include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
 
 using namespace uavvlc;
@@ -30,3 +32,30 @@ static void BM_Td3Update(benchmark::State& st) {
   st.counters["updates_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Td3Update)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// One environment slot of the TD3 training loop (Mission::step, the pheromone of
+// Eq. (12) with the guide, the next state), at I GUs (arg 0) with the k nearest-GU
+// features (arg 1: 0 = the paper's state, 3 = the default). It should stay far below
+// one update (~0.5 ms), so the state features cost nothing that matters.
+static void BM_PheromoneEnvStep(benchmark::State& st) {
+  const int I = static_cast<int>(st.range(0));
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, I, ch.optimal_altitude(), 1);
+  PheromoneReward rw;
+  rw.rho_guide = 0.05;
+  Encoding enc;
+  enc.nearest_k = static_cast<int>(st.range(1));
+  enc.vector_action = true;
+  PheromoneEnv env(sc, rw, 1 << 30, enc);
+  Rng rng(3);
+  VecF s, s2, a(2);
+  env.reset(s);
+  for (auto _ : st) {
+    a(0) = static_cast<float>(rng.uniform(-1, 1));
+    a(1) = static_cast<float>(rng.uniform(-1, 1));
+    const EnvStep r = env.step(a, s2);
+    benchmark::DoNotOptimize(r.reward);
+    if (r.terminal) env.reset(s);
+  }
+}
+BENCHMARK(BM_PheromoneEnvStep)->Args({10, 0})->Args({10, 3})->Args({30, 0})->Args({30, 3});
