@@ -130,7 +130,7 @@ int run(int argc, char** argv) {
   if (app.count("--seeds")) cfg.sweep.seeds = seeds;
   if (record_paths) cfg.record_paths = true;
   if (app.count("--td3-episodes"))  // sugar for planners.<td3 variant>.episodes
-    for (const char* n : {"td3", "td3-plain", "td3-large", "td3-paper"}) merge_config(cfg, {{"planners", {{n, {{"episodes", td3_episodes}}}}}});
+    merge_config(cfg, {{"planners", td3_budget(td3_episodes)}});
   if (closed_tour) cfg.closed_tour = true;
   for (const auto& kv : sets) merge_config(cfg, set_patch(kv));
   finalize(cfg);

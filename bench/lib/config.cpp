@@ -43,6 +43,12 @@ void check_altitude_entry(const nlohmann::json& a) {
 
 std::vector<std::string> profile_names() { return {"paper", "quick"}; }
 
+nlohmann::json td3_budget(int episodes) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const char* n : {"td3", "td3-plain", "td3-large", "td3-paper"}) j[n] = {{"episodes", episodes}};
+  return j;
+}
+
 nlohmann::json profile_json(const std::string& name) {
   // Profiles fix the sweep and budgets. "quick": minutes on 2 cores.
   // "paper": the paper's full sweep and budgets (Sec. IV), hours.
@@ -50,14 +56,12 @@ nlohmann::json profile_json(const std::string& name) {
     return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3", "td3-paper"}},
                        {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}}, {"seeds", 3}}},
             // td3: the planners' default budget of 300 episodes (README: measured cost and success rate).
-            {"planners", {{"td3", {{"episodes", 300}}}, {"td3-plain", {{"episodes", 300}}}, {"td3-large", {{"episodes", 300}}},
-                          {"td3-paper", {{"episodes", 300}}}}}};
+            {"planners", td3_budget(300)}};
   if (name == "paper")
     return {{"sweep", {{"planners", {"scan", "greedy-rrt", "aco-rrt", "cetsp", "td3", "td3-plain", "td3-large", "td3-paper"}},
                        {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}}, {"seeds", 10}}},
             // N_max = 8000 training episodes per scenario (Sec. IV), hours per run.
-            {"planners", {{"td3", {{"episodes", 8000}}}, {"td3-plain", {{"episodes", 8000}}}, {"td3-large", {{"episodes", 8000}}},
-                          {"td3-paper", {{"episodes", 8000}}}}}};
+            {"planners", td3_budget(8000)}};
   throw InputError("profile = \"" + name + "\" is unknown: must be one of paper, quick");
 }
 

@@ -35,6 +35,9 @@ struct BenchConfig {
 std::vector<std::string> profile_names();
 // The profile as a config JSON object (sweep, planner budgets).
 nlohmann::json profile_json(const std::string& name);
+// {"td3": {"episodes": n}, "td3-plain": ..., ...}: one training budget for every TD3
+// variant (the profiles and --td3-episodes).
+nlohmann::json td3_budget(int episodes);
 
 // Merges `patch` into the config. Keys: profile, preset, env, planners, sweep,
 // record_paths (and build / resolved, which are informational and ignored).

@@ -76,14 +76,14 @@ void PheromoneEnv::observe(VecF& s) const {
   }
 }
 
-void PheromoneEnv::reset(VecF& state, Vec2 start) {
-  Scenario moved = sc_;
-  moved.start = start;
-  m_ = Mission(moved);
-  reset(state);
-}
+void PheromoneEnv::reset(VecF& state) { reset(state, sc_.start); }
 
-void PheromoneEnv::reset(VecF& state) {
+void PheromoneEnv::reset(VecF& state, Vec2 start) {
+  if (!(m_.scenario().start == start)) {
+    Scenario moved = sc_;
+    moved.start = start;
+    m_ = Mission(moved);
+  }
   m_.reset();  // slot 0 (the start) is evaluated: GUs under the start are served there
   zeta_ = 0.0;
   level_prev_ = r_tanh(0.0);

@@ -48,7 +48,7 @@ struct PheromoneReward {
   // telescopes to the final shaped pheromone and finishing sooner is better.
   bool difference = false;
   double kappa_r_dis = 1.0;  // scale of r_dis = 1 / sum d_n at completion (paper: 1)
-  double rho_guide = 0.0;    // kappa_con for the nearest unserved GU when none is in reception (paper: 0)
+  double rho_guide = 0.0;    // guide beyond the reception radius: rho_guide (g_{n-1} - g_n) (paper: 0)
 };
 
 // How states and actions are encoded for the networks.
@@ -75,8 +75,9 @@ class PheromoneEnv {
   // The slot's (heading, speed fraction) for an action under this encoding.
   std::pair<double, double> command(const VecF& a) const;
 
-  void reset(VecF& state);  // Algorithm 1 line 4: s_0 and zeta_0 = 0
-  // The same from another start position (exploring starts, training only).
+  void reset(VecF& state);  // Algorithm 1 line 4: s_0 and zeta_0 = 0, at the scenario's start
+  // The same from another start position (exploring starts, training only); the
+  // Mission is rebuilt only when the start changes.
   void reset(VecF& state, Vec2 start);
   EnvStep step(const VecF& action, VecF& next_state);
 

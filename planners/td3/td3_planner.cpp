@@ -1,6 +1,6 @@
 // TD3-TDCTM (paper Sec. III, Algorithm 1): TD3 trained on the one scenario with the
 // pheromone-driven reward; the planned trajectory is the greedy roll-out of the
-// learned policy. Three registered variants share this code:
+// learned policy. Four registered variants share this code:
 //   td3        the pheromone reward with the "suitable" rho (and the guide beyond reception),
 //   td3-plain  the original reward (rho = 0: no kappa_con term, no guide),
 //   td3-large  the "large extra reward" rho (and the same guide),
@@ -236,12 +236,12 @@ class Td3Planner final : public Planner {
         break;
       }
       const double sigma = noise0 * std::pow(decay, ep * decay_scale);
-      // Exploring starts (deviation, default off): a training episode from a uniform
+      // Exploring starts (deviation, random_start): a training episode from a uniform
       // random position; the planned roll-out always starts at the scenario's start.
       if (start_mix > 0.0 && explore.uniform() < start_mix)
         env.reset(s, {explore.uniform(0.0, sc.area_m), explore.uniform(0.0, sc.area_m)});
       else
-        env.reset(s, sc.start);
+        env.reset(s);
       double ret = 0.0;
       bool done = env.mission().complete();
       while (!done) {
@@ -253,9 +253,9 @@ class Td3Planner final : public Planner {
           const VecF& pi = agent.act(s);
           a(0) = pi(0) + static_cast<float>(sigma * explore.normal());
           a(1) = std::clamp(pi(1) + static_cast<float>(sigma * explore.normal()), -1.0f, 1.0f);
-          // a_0 is the heading, an angle. Default: clipped like the speed, as TD3 does
-          // (noisy headings pile up at a_0 = +-1, both due east, which keeps exploring
-          // flights straight). Option: wrap around the circle (measured: explores less far).
+          // Both components are clipped to the action box, as TD3 does. With the angle
+          // action a_0 is a heading: clipped, noisy headings pile up at a_0 = +-1 (both due
+          // east); heading_noise = wrap wraps it around the circle instead.
           if (wrap_heading) a(0) = wrap_unit(a(0));
           else a(0) = std::clamp(a(0), -1.0f, 1.0f);
         }
