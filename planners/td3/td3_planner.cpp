@@ -171,7 +171,7 @@ class Td3Planner final : public Planner {
         {"noise_clip", static_cast<double>(h.noise_clip), 0, 10, {}, "target policy smoothing clip"},
         {"policy_delay", h.policy_delay, 1, 1000, {}, "critic updates per actor / target update"},
         {"heading_noise", "clip", 0, 0, {"clip", "wrap"},
-         "exploration noise on the heading a_0: clip to [-1, 1] like the speed (TD3), or wrap around the circle (measured: explores less far)"},
+         "action = angle only: noise on the heading a_0 is clipped to [-1, 1] like the speed (TD3), or wrapped around the circle (measured: explores less far); the vector action always clips"},
         {"random_start", dev ? 0.5 : 0.0, 0, 1, {},
          "deviation: fraction of training episodes started at a uniform random position (exploring starts; paper: 0)"},
         {"eval_every", 1, 1, 1e6, {}, "greedy evaluation every K episodes (learning curve)"},
@@ -212,7 +212,8 @@ class Td3Planner final : public Planner {
     const int eval_every = param<int>("eval_every");
     const double noise0 = param<double>("expl_noise"), decay = param<double>("expl_decay");
     const double start_mix = param<double>("random_start");
-    const bool wrap_heading = param<std::string>("heading_noise") == "wrap";
+    // Wrapping is for the angle action only: under the vector action a_0 is a coordinate.
+    const bool wrap_heading = param<std::string>("heading_noise") == "wrap" && !spec.vector_action;
     const bool best_select = param<std::string>("select") == "best";
     const bool bar = param<bool>("progress") && isatty(STDERR_FILENO);
 
