@@ -263,7 +263,7 @@ int run_score(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no table on stdout");
   if (const auto rc = parse_cli(app, argc, argv)) return *rc;
   check_writable(out);
-  const auto doc = score_paths(read_json_file(in, "score PATHS"), record_paths);
+  const auto doc = score_paths(read_paths_file(in), record_paths);
   write_file_atomic(out, doc.dump(1) + "\n");
   if (!quiet) std::cout << paper_table(doc.at("summary"));
   return 0;

@@ -5,6 +5,7 @@
 //
 // Contract under test: any input either parses or is answered with InputError (exit
 // code 2 in bench_all). Any other exception, crash or sanitizer report is a bug.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -13,11 +14,13 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "bench/lib/config.hpp"
 #include "bench/lib/runner.hpp"
+#include "bench/lib/score.hpp"
 #include "bench/lib/sweep.hpp"
 #include "env/cetsp_instance.hpp"
 #include "env/channel.hpp"
@@ -110,6 +113,41 @@ inline void td3_checkpoint_input(const std::uint8_t* data, std::size_t size) {
   } catch (const InputError&) {
   }
   std::remove(path.c_str());
+}
+
+// True if some number anywhere in `j` is NaN or infinite (written as null: a silent change).
+inline bool holds_non_finite(const nlohmann::json& j) {
+  std::vector<const nlohmann::json*> todo{&j};
+  while (!todo.empty()) {
+    const nlohmann::json* v = todo.back();
+    todo.pop_back();
+    if (v->is_number_float() && !std::isfinite(v->get<double>())) return true;
+    if (v->is_structured())
+      for (const auto& x : *v) todo.push_back(&x);
+  }
+  return false;
+}
+
+// A `bench_all score` paths file (bench/lib/score.*, schema uavvlc.paths/1): bytes -> text
+// parser (Python's NaN / Infinity included) -> validation -> replay by the judge. Small files
+// on the default area are scored in full (lower bound off: it has its own tests and costs
+// 0.3 s at I = 30); the document must hold one run per entry and finite numbers only.
+inline void paths_input(const std::uint8_t* data, std::size_t size) {
+  try {
+    nlohmann::json doc = parse_paths_text(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
+    const std::size_t n = check_paths(doc);
+    if (n == 0) throw std::logic_error("a paths file without entries was accepted");
+    const auto& c = doc.contains("config") ? doc.at("config") : nlohmann::json::object();
+    bool small = n <= 8 && !c.contains("env") && !c.contains("preset");
+    for (const auto& e : doc.at("paths")) small = small && e.at("gu_count").get<int>() <= 16;
+    if (!small) return;
+    doc["config"]["lower_bound"] = false;
+    const nlohmann::json out = score_paths(doc, true);
+    if (out.at("runs").size() != n) throw std::logic_error("the scored document lost or added runs");
+    if (holds_non_finite(out)) throw std::logic_error("a non-finite number reached the scored document");
+    (void)out.dump();
+  } catch (const InputError&) {
+  }
 }
 
 }  // namespace uavvlc::fuzz

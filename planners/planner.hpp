@@ -81,6 +81,10 @@ class Planner {
   void set_params(const nlohmann::json& overrides);
   /// Every declared parameter with its value in force (defaults resolved).
   nlohmann::json params() const;
+  /// Refuses (InputError naming "planners.<name>.<key>") parameter values in force that this
+  /// planner could not run with on `gu_count` GUs, e.g. memory it would allocate up front.
+  /// Called before a sweep starts with its largest GU count; by default nothing is refused.
+  virtual void check_resources(int gu_count) const { (void)gu_count; }
 
  protected:
   /// Inclusive range of a number parameter.

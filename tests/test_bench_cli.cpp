@@ -76,6 +76,8 @@ TEST_P(BenchAllBadInput, ExitsTwoNamingTheFieldAndWritesNothing) {
   write_text(dir / "badrun.json", R"({"schema": "uavvlc.bench/1", "complete": true, "config": {}, "runs": [1]})");
   write_text(dir / "damagedrun.json", R"({"schema": "uavvlc.bench/1", "complete": true, "config": {}, "runs": [)"
                                       R"({"planner": "scan", "gu_count": 10, "altitude_m": 13, "seed": 1, "distance_m": "x"}]})");
+  write_text(dir / "nanpaths.json", R"({"schema": "uavvlc.paths/1", "paths": [{"planner": "mine", "gu_count": 4, )"
+                                    R"("altitude": "opt", "seed": 1, "waypoints": [[0.0, 0.0], [NaN, 3.0]]}]})");
   fs::create_directories(dir / "afolder");
   const auto fixtures = std::distance(fs::directory_iterator(dir), fs::directory_iterator{});
   std::string args = GetParam().args;
@@ -165,7 +167,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--td3-episodes 0", "--td3-episodes 0: must be an integer in [1, 1000000]"},
                       BadInput{"--checkpoint soon", "--checkpoint"},
                       BadInput{"--planners scan --gu-counts 10 --seeds 1 --set env.D_m=1e6", "env.D_m = 1e+06: scan would need"},
-                      BadInput{"merge DIR/out.json DIR/damagedrun.json", "runs[0]: a damaged run"}),
+                      BadInput{"merge DIR/out.json DIR/damagedrun.json", "runs[0]: a damaged run"},
+                      BadInput{"score DIR/nanpaths.json", "paths[0].waypoints[1][0]: NaN is not a number; allowed: finite coordinates in [0, 100]"},
+                      // 1e8 transitions of 4912 B at I = 300: 491 GB, more than any machine we run on.
+                      BadInput{"--planners td3 --gu-counts 10,300 --seeds 1 --set planners.td3.buffer_capacity=100000000",
+                               "planners.td3.buffer_capacity = 100000000: the replay buffer would need 491 GB at I = 300"}),
     [](const ::testing::TestParamInfo<BadInput>& info) {
       std::string n;
       for (const char* c = info.param.args; *c; ++c) n += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';

@@ -20,10 +20,14 @@
 #include "bench/lib/once_cache.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/runner.hpp"
+#include "env/channel.hpp"
 #include "env/errors.hpp"
+#include "env/params.hpp"
 #include "env/rng.hpp"
 #include "planners/cetsp/order.hpp"
+#include "planners/registry.hpp"
 #include "planners/td3/checkpoint.hpp"
+#include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
 #include "tests/cli_util.hpp"
 
@@ -31,6 +35,7 @@ extern char** environ;
 
 using namespace uavvlc;
 using namespace uavvlc::testing;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 namespace fs = std::filesystem;
@@ -250,5 +255,45 @@ TEST(BenchAll, FullDiskKeepsThePreviousOutputAndLeavesNoTemporary) {
   EXPECT_EQ(slurp(out), previous);
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path(), out) << "left behind: " << e.path();
   ::umount(dir.c_str());
+  fs::remove_all(dir);
+}
+
+TEST(Td3Resources, ABufferBeyondPhysicalMemoryIsRefusedNamingTheParameter) {
+  auto p = make_planner("td3");
+  p->set_params({{"buffer_capacity", 100000000}});
+  // 1e8 transitions at I = 1000: (2 (2000 + 3 + 9) + 2 + 2) * 4 B = 16112 B each, 1.6 TB in all.
+  EXPECT_THAT([&] { p->check_resources(1000); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("planners.td3.buffer_capacity = 100000000"),
+                                              HasSubstr("1.61e+03 GB at I = 1000"),
+                                              HasSubstr("physical memory"))));
+  auto small = make_planner("td3");
+  small->set_params({{"buffer_capacity", 1000}});
+  EXPECT_NO_THROW(small->check_resources(30));
+  EXPECT_NO_THROW(make_planner("scan")->check_resources(10000));  // planners without a hook accept any size
+}
+
+TEST(Td3Resources, TheBufferEstimateIsWhatTheConstructorAllocates) {
+  for (int I : {10, 20, 30}) {
+    const int sd = td3::PheromoneEnv::state_dim_for(I, 3), ad = td3::PheromoneEnv::action_dim();
+    td3::ReplayBuffer b(sd, ad, 50);
+    const auto held = (b.states().size() + b.next_states().size() + b.actions().size() + b.rewards().size() +
+                       b.not_done().size()) * sizeof(float);
+    EXPECT_EQ(td3::ReplayBuffer::bytes_for(sd, ad, 50), held) << I;
+  }
+  EXPECT_EQ(td3::ReplayBuffer::bytes_for(td3::PheromoneEnv::state_dim_for(30, 0), 2, 100000), 52000000u);
+  EXPECT_THAT([] { td3::check_buffer_fits("planners.x.buffer_capacity", 1000, 10, 2, 5, 1000); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("planners.x.buffer_capacity = 1000"),
+                                              HasSubstr("at most 10 transitions"))));
+}
+
+TEST(BenchAll, HStarWrittenOutBesideOptIsTheSameAltitudeListedTwice) {
+  // h* as this build computes it (the digits can differ between builds: no fixed number here).
+  const std::string h = nlohmann::json(Channel(preset("paper-calibrated")).optimal_altitude()).dump();
+  const auto dir = temp_dir("hstar");
+  const auto r = run_bench_all("--planners scan --gu-counts 10 --seeds 1 --quiet --altitudes opt," + h + " --out " +
+                               (dir / "out.json").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(h + " resolves to h = " + h + " m, which is already listed"));
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
   fs::remove_all(dir);
 }

@@ -42,3 +42,4 @@ TEST(SweepFuzzCorpus, BodiesRejectWithInputErrorOnly) {
 TEST(SweepFuzzCorpus, InstanceParser) { replay("instance", uavvlc::fuzz::instance_input); }
 
 TEST(SweepFuzzCorpus, Td3CheckpointReader) { replay("td3_checkpoint", uavvlc::fuzz::td3_checkpoint_input); }
+TEST(SweepFuzzCorpus, PathsFileReader) { replay("paths", uavvlc::fuzz::paths_input); }

@@ -1,5 +1,6 @@
 #include "bench/lib/config.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -232,6 +233,16 @@ void finalize(BenchConfig& c) {
     p->set_params(c.planners.contains(n) ? c.planners[n] : nlohmann::json::object());
   }
   if (c.sweep.altitudes.empty()) throw InputError("altitudes: empty list");
+  if (!c.sweep.gu_counts.empty())
+    check_planner_resources(c, *std::max_element(c.sweep.gu_counts.begin(), c.sweep.gu_counts.end()));
+}
+
+void check_planner_resources(const BenchConfig& c, int gu_count) {
+  for (const auto& n : c.sweep.planners) {
+    auto p = make_planner(n);
+    p->set_params(c.planners.contains(n) ? c.planners.at(n) : nlohmann::json::object());
+    p->check_resources(gu_count);
+  }
 }
 
 nlohmann::json as_written(const nlohmann::json& j) {

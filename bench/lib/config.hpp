@@ -47,8 +47,13 @@ nlohmann::json td3_budget(int episodes);
 // Throws InputError naming the field for anything malformed.
 void merge_config(BenchConfig& c, const nlohmann::json& patch);
 
-// Resolves the preset and overrides into c.env; validates the sweep.
+// Resolves the preset and overrides into c.env; validates the sweep, including every
+// planner's resources at the largest GU count (check_planner_resources).
 void finalize(BenchConfig& c);
+
+// Each planner of the sweep, with its parameters, checks it can run on `gu_count` GUs
+// (Planner::check_resources, e.g. td3's replay buffer against physical memory).
+void check_planner_resources(const BenchConfig& c, int gu_count);
 
 // Parses an altitude list: "opt", "13", "10,13,16", "10:25:1" (START:STOP:STEP,
 // STOP included when reached), or a mix separated by commas.

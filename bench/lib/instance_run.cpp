@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench/lib/config.hpp"
 #include "bench/lib/order_split.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/sweep.hpp"
@@ -89,6 +90,7 @@ nlohmann::json run_instance(const BenchConfig& user_cfg, const std::string& file
   CetspInstance inst = load_cetsp_instance(file, cfg.env.d_max_m);
   inst.scenario.closed_tour = cfg.closed_tour;
   const Scenario& sc = inst.scenario;
+  check_planner_resources(cfg, sc.gu_count());  // before any planner runs on this instance
   nlohmann::json runs = nlohmann::json::array();
   std::ostringstream o;
   o << "Instance " << file << ": " << sc.gu_count() << " disks of radius " << sc.service_radius_m

@@ -1,9 +1,17 @@
 #include "bench/lib/score.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "bench/lib/config.hpp"
 #include "bench/lib/platform.hpp"
@@ -31,12 +39,60 @@ constexpr double kStartTol = 1e-9;
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) { throw InputError(where + ": " + what); }
 
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+bool non_finite(const nlohmann::json& v) { return v.is_number_float() && !std::isfinite(v.get<double>()); }
+
+// A value as the writer wrote it: NaN and +-Infinity by name (dump() would print null).
+std::string describe(const nlohmann::json& v) {
+  if (non_finite(v)) {
+    const double d = v.get<double>();
+    return std::isnan(d) ? "NaN" : d > 0 ? "Infinity" : "-Infinity";
+  }
+  // Not dump() of a container: that recurses once per level of a value not yet validated.
+  if (v.is_array()) return "an array of " + std::to_string(v.size());
+  if (v.is_object()) return "an object";
+  std::string t = v.dump();
+  return t.size() > 60 ? t.substr(0, 57) + "..." : t;
+}
+
+[[noreturn]] void fail_non_finite(const std::string& where, const nlohmann::json& v, const std::string& allowed) {
+  fail(where, describe(v) + " is not a number; allowed: " + allowed);
+}
+
+// Free-form parts of the file (config, info) must hold only finite numbers (JSON has no NaN:
+// the output would say null) and stay shallow (the writer recurses once per level).
+void check_plain_json(const nlohmann::json& root, const std::string& root_where) {
+  constexpr std::size_t kMaxDepth = 64;
+  std::vector<std::pair<const nlohmann::json*, std::string>> todo{{&root, root_where}};
+  std::vector<std::size_t> depth{0};
+  while (!todo.empty()) {
+    const auto [j, where] = todo.back();
+    const std::size_t d = depth.back();
+    todo.pop_back();
+    depth.pop_back();
+    if (non_finite(*j)) fail_non_finite(where, *j, "finite numbers");
+    if (!j->is_structured()) continue;
+    if (d >= kMaxDepth) fail(where, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    std::size_t k = 0;
+    for (auto it = j->begin(); it != j->end(); ++it, ++k) {
+      todo.emplace_back(&*it, j->is_object() ? where + "." + it.key() : where + "[" + std::to_string(k) + "]");
+      depth.push_back(d + 1);
+    }
+  }
+}
+
 int integer_field(const nlohmann::json& e, const std::string& key, const std::string& where, long long lo, long long hi) {
   if (!e.contains(key)) fail(where + "." + key, "missing (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "])");
   const auto& v = e.at(key);
+  if (non_finite(v)) fail_non_finite(where + "." + key, v, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   const bool ok = v.is_number_integer() && !(v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) &&
                   v.get<long long>() >= lo && v.get<long long>() <= hi;
-  if (!ok) fail(where + "." + key, v.dump() + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (!ok) fail(where + "." + key, describe(v) + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v.get<int>();
 }
 
@@ -44,10 +100,11 @@ int integer_field(const nlohmann::json& e, const std::string& key, const std::st
 double altitude_field(const nlohmann::json& e, const std::string& where, const Channel& ch) {
   if (!e.contains("altitude")) fail(where + ".altitude", "missing (\"opt\" or an altitude in metres)");
   const auto& a = e.at("altitude");
+  if (non_finite(a)) fail_non_finite(where + ".altitude", a, "\"opt\" or an altitude > 0 in metres");
   double h = 0.0;
   if (a.is_string() && a.get<std::string>() == "opt") h = ch.optimal_altitude();
   else if (a.is_number() && std::isfinite(a.get<double>()) && a.get<double>() > 0) h = a.get<double>();
-  else fail(where + ".altitude", a.dump() + " must be \"opt\" or an altitude > 0 in metres");
+  else fail(where + ".altitude", describe(a) + " must be \"opt\" or an altitude > 0 in metres");
   try {
     check_feasible(ch, h);
   } catch (const InputError& err) {
@@ -64,10 +121,11 @@ Path waypoints_field(const nlohmann::json& e, const std::string& where, const Sc
   for (std::size_t k = 0; k < e.at("waypoints").size(); ++k) {
     const auto& p = e.at("waypoints")[k];
     const std::string wk = w + "[" + std::to_string(k) + "]";
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) fail(wk, p.dump() + " must be [x, y]");
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) fail(wk, describe(p) + " must be [x, y]");
+    // NaN / Infinity: written by Python's json.dump (read by read_paths_text) or passed in process.
+    for (int c = 0; c < 2; ++c)
+      if (non_finite(p[c])) fail_non_finite(wk + "[" + std::to_string(c) + "]", p[c], "finite coordinates in [0, " + number_text(sc.area_m) + "]");
     const Vec2 v{p[0].get<double>(), p[1].get<double>()};
-    // nlohmann reads NaN / Infinity only from non-standard writers; checked all the same.
-    if (!std::isfinite(v.x) || !std::isfinite(v.y)) fail(wk, "coordinates must be finite numbers");
     if (v.x < 0 || v.x > sc.area_m || v.y < 0 || v.y > sc.area_m)
       fail(wk, "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ") lies outside the area [0, " +
                    std::to_string(sc.area_m) + "]^2");
@@ -85,7 +143,8 @@ void optional_fields(const nlohmann::json& e, const std::string& where, Entry& o
     if (!known.count(k)) fail(where + "." + k, "is not a known key; known: planner, gu_count, altitude, seed, waypoints, plan_time_s, status, info");
   if (e.contains("plan_time_s")) {
     const auto& t = e.at("plan_time_s");
-    if (!t.is_number() || !std::isfinite(t.get<double>()) || t.get<double>() < 0) fail(where + ".plan_time_s", "must be a number of seconds >= 0");
+    if (non_finite(t)) fail_non_finite(where + ".plan_time_s", t, "a number of seconds >= 0");
+    if (!t.is_number() || t.get<double>() < 0) fail(where + ".plan_time_s", "must be a number of seconds >= 0");
     out.plan_time_s = t.get<double>();
   }
   if (e.contains("status")) {
@@ -96,12 +155,13 @@ void optional_fields(const nlohmann::json& e, const std::string& where, Entry& o
   }
   if (e.contains("info")) {
     if (!e.at("info").is_object()) fail(where + ".info", "must be an object");
+    check_plain_json(e.at("info"), where + ".info");
     out.info = e.at("info");
   }
 }
 
 Entry parse_entry(const nlohmann::json& e, const std::string& where, const BenchConfig& cfg, const Channel& ch) {
-  if (!e.is_object()) fail(where, "must be an object");
+  if (!e.is_object()) fail(where, describe(e) + " must be an object (a path entry)");
   Entry out;
   if (!e.contains("planner") || !e.at("planner").is_string() || e.at("planner").get<std::string>().empty())
     fail(where + ".planner", "must be a non-empty string (the name shown in tables)");
@@ -122,6 +182,7 @@ BenchConfig paths_config(const nlohmann::json& doc) {
   if (doc.contains("config")) {
     const auto& c = doc.at("config");
     if (!c.is_object()) fail("config", "must be an object");
+    check_plain_json(c, "config");
     for (const auto& [k, v] : c.items())
       if (k != "preset" && k != "env" && k != "closed_tour" && k != "lower_bound")
         fail("config." + k, "is not allowed in a paths file; allowed: preset, env, closed_tour, lower_bound");
@@ -160,16 +221,110 @@ nlohmann::json spanned_sweep(const std::vector<Entry>& entries) {
   return {{"planners", planners}, {"gu_counts", gus}, {"altitudes", alts}, {"altitudes_m", alts}, {"seeds", seeds}};
 }
 
-}  // namespace
-
-nlohmann::json score_paths(const nlohmann::json& doc, bool record_paths) {
+// The whole file validated: its scenario config and every entry.
+std::pair<BenchConfig, std::vector<Entry>> validate(const nlohmann::json& doc) {
   if (!doc.is_object() || !doc.contains("schema") || doc.at("schema") != kPathsSchema)
     fail("schema", std::string("must be \"") + kPathsSchema + "\"");
   for (const auto& [k, v] : doc.items())
     if (k != "schema" && k != "config" && k != "paths") fail(k, "is not a known key; known: schema, config, paths");
   BenchConfig cfg = paths_config(doc);
   const Channel ch(cfg.env);
-  const auto entries = parse_entries(doc, cfg, ch);  // everything validated before any replay
+  auto entries = parse_entries(doc, cfg, ch);
+  return {std::move(cfg), std::move(entries)};
+}
+
+// Python's json.dump writes NaN, Infinity and -Infinity, which are not JSON. Each such token
+// outside a string becomes a marker string (a NUL then the token), read back as the number
+// by unmark_non_finite, so that validation names the entry and field instead of a byte offset.
+constexpr char kMark = '\0';
+bool ends_token(const std::string& t, std::size_t i) {
+  return i >= t.size() || t[i] == ',' || t[i] == ']' || t[i] == '}' || std::isspace(static_cast<unsigned char>(t[i]));
+}
+
+// Only where a value may stand: after ':' in an object, after '[' or ',' in an array, or alone.
+std::string mark_non_finite(const std::string& text, bool& marked) {
+  std::string out, open;  // open: the enclosing '{' and '[' outside strings
+  out.reserve(text.size());
+  bool in_string = false;
+  char prev = 0;  // the last character outside strings that is not white space
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size()) out += text[++i];
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    const bool value_here = prev == ':' || (open.empty() && prev == 0) ||
+                            (!open.empty() && open.back() == '[' && (prev == '[' || prev == ','));
+    bool replaced = false;
+    for (const std::string_view tok : {"NaN", "Infinity", "-Infinity"})
+      if (value_here && text.compare(i, tok.size(), tok) == 0 && ends_token(text, i + tok.size())) {
+        out += "\"\\u0000" + std::string(tok) + "\"";
+        i += tok.size() - 1;
+        marked = replaced = true;
+        prev = '"';
+        break;
+      }
+    if (replaced) continue;
+    out += c;
+    if (std::isspace(static_cast<unsigned char>(c))) continue;
+    if (c == '"') in_string = true;
+    if (c == '{' || c == '[') open += c;
+    if ((c == '}' || c == ']') && !open.empty()) open.pop_back();
+    prev = c;
+  }
+  return out;
+}
+
+void unmark_non_finite(nlohmann::json& root) {
+  std::vector<nlohmann::json*> todo{&root};
+  while (!todo.empty()) {
+    nlohmann::json* j = todo.back();
+    todo.pop_back();
+    if (j->is_structured()) {
+      for (auto& v : *j) todo.push_back(&v);
+    } else if (j->is_string()) {
+      const auto& t = j->get_ref<const std::string&>();
+      if (t.size() > 1 && t[0] == kMark) {
+        if (t == std::string(1, kMark) + "NaN") *j = std::nan("");
+        else if (t == std::string(1, kMark) + "Infinity") *j = HUGE_VAL;
+        else if (t == std::string(1, kMark) + "-Infinity") *j = -HUGE_VAL;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+nlohmann::json parse_paths_text(const std::string& text, const std::string& name) {
+  bool marked = false;
+  const std::string json_text = mark_non_finite(text, marked);
+  try {
+    auto doc = nlohmann::json::parse(json_text);
+    if (marked) unmark_non_finite(doc);
+    return doc;
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
+    throw InputError(name + ": malformed JSON: " + e.what());
+  }
+}
+
+nlohmann::json read_paths_file(const std::string& path) {
+  const std::string name = "score PATHS " + path;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(name + ": cannot be read (a folder)");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(name + ": cannot be read");
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (f.bad()) throw InputError(name + ": cannot be read");
+  return parse_paths_text(text, name);
+}
+
+std::size_t check_paths(const nlohmann::json& doc) { return validate(doc).second.size(); }
+
+nlohmann::json score_paths(const nlohmann::json& doc, bool record_paths) {
+  auto [cfg, entries] = validate(doc);  // everything validated before any replay
+  const Channel ch(cfg.env);
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& e : entries) {
     Scenario sc = make_scenario(ch, e.cell.gu_count, e.cell.altitude_m, static_cast<std::uint64_t>(e.cell.seed));

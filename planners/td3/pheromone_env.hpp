@@ -56,7 +56,11 @@ class PheromoneEnv {
  public:
   PheromoneEnv(const Scenario& s, const PheromoneReward& r, int step_cap, Encoding enc = {});
 
-  int state_dim() const { return 2 * I_ + 3 + 3 * k_; }
+  int state_dim() const { return state_dim_for(I_, k_); }
+  // 2I + 3 floats, plus 3 per nearest unserved GU encoded (k <= I).
+  static constexpr int state_dim_for(int gu_count, int nearest_k) {
+    return 2 * gu_count + 3 + 3 * (nearest_k < gu_count ? nearest_k : gu_count);
+  }
   static constexpr int action_dim() { return 2; }
   static double heading(float a0);     // [-1, 1] -> [0, 2 pi]
   static double speed_frac(float a1);  // [-1, 1] -> [0, 1]

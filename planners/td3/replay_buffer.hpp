@@ -4,6 +4,7 @@
 // that gathers a mini-batch into caller-owned matrices (no allocation per batch).
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "env/rng.hpp"
@@ -70,6 +71,13 @@ class ReplayBuffer {
   // Sizes sample()'s scratch for batches of B, so that sampling never allocates.
   void reserve_batch(int B) { sample_index_.reserve(static_cast<std::size_t>(B)); }
 
+  // Bytes a buffer of `capacity` transitions holds: 2 state_dim + action_dim + 2 floats
+  // each (s, s', a, r, not_done), allocated up front by the constructor.
+  static std::uint64_t bytes_for(int state_dim, int action_dim, long long capacity) {
+    return static_cast<std::uint64_t>(2 * state_dim + action_dim + 2) * sizeof(float) *
+           static_cast<std::uint64_t>(capacity);
+  }
+
   int size() const { return size_; }
   int capacity() const { return capacity_; }
   int next_index() const { return next_; }
@@ -101,5 +109,15 @@ class ReplayBuffer {
   int capacity_ = 0, size_ = 0, next_ = 0;
   std::vector<Eigen::Index> sample_index_;  // scratch of sample(), sized once
 };
+
+// This machine's physical memory, sysconf(_SC_PHYS_PAGES) * page size (0 if unknown).
+std::uint64_t physical_memory_bytes();
+
+// Refuses (InputError naming `field`, e.g. "planners.td3.buffer_capacity") a buffer of
+// `capacity` transitions that would not fit in `memory_bytes` of memory (physical memory by
+// default) at `gu_count` GUs: checked before training starts, since the constructor
+// allocates the whole ring at once and an oversized one ends in bad_alloc or the OOM killer.
+void check_buffer_fits(const std::string& field, long long capacity, int state_dim, int action_dim, int gu_count,
+                       std::uint64_t memory_bytes = physical_memory_bytes());
 
 }  // namespace uavvlc::td3

@@ -214,6 +214,11 @@ class Td3Planner final : public Planner {
   explicit Td3Planner(const Variant& v) : o_(defaults_of(v)) { declare_all(); }
 
   PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override;
+  // The replay buffer is allocated whole when training starts: refuse one that cannot fit.
+  void check_resources(int gu_count) const override {
+    check_buffer_fits("planners." + name() + ".buffer_capacity", o_.buffer_capacity,
+                      PheromoneEnv::state_dim_for(gu_count, o_.nearest_k), PheromoneEnv::action_dim(), gu_count);
+  }
 
  private:
   void declare_all();

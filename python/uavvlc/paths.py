@@ -37,12 +37,25 @@ def paths_document(entries, preset=None, env=None, closed_tour=False):
     return {"schema": _core.PATHS_SCHEMA, "config": config, "paths": list(entries)}
 
 
+def _first_non_finite(value, where):
+    """The path ("paths[0].waypoints[1][0]") and text of the first NaN or infinity, or None."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return where, ("NaN" if math.isnan(value) else "Infinity" if value > 0 else "-Infinity")
+    items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, (list, tuple)) else ()
+    for k, v in items:
+        found = _first_non_finite(v, f"{where}.{k}" if isinstance(value, dict) else f"{where}[{k}]")
+        if found:
+            return found
+    return None
+
+
 def _check_finite(doc):
-    # json.dump would write NaN, which is not JSON; the judge rejects it by name anyway.
-    for i, e in enumerate(doc["paths"]):
-        for k, (x, y) in enumerate(e["waypoints"]):
-            if not (math.isfinite(x) and math.isfinite(y)):
-                raise ValueError(f"paths[{i}].waypoints[{k}]: coordinates must be finite numbers")
+    # JSON has no NaN or Infinity (json.dump would write them anyway, and bench_all score refuses them).
+    for key in ("config", "paths"):
+        found = _first_non_finite(doc.get(key), key)
+        if found:
+            raise ValueError(f"{found[0]}: {found[1]} is not a number; JSON has no NaN or Infinity, "
+                             "and bench_all score refuses it (coordinates must be finite, in [0, D])")
 
 
 def write_paths(file, entries, preset=None, env=None, closed_tour=False):
@@ -53,7 +66,7 @@ def write_paths(file, entries, preset=None, env=None, closed_tour=False):
     fd, tmp = tempfile.mkstemp(prefix=".paths.", dir=folder)
     try:
         with os.fdopen(fd, "w") as f:
-            json.dump(doc, f)
+            json.dump(doc, f, allow_nan=False)  # _check_finite has named the culprit already
             f.write("\n")
         os.replace(tmp, file)
     except BaseException:

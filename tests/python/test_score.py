@@ -112,21 +112,43 @@ def test_a_later_bad_entry_fails_before_any_run_is_written(bench_all, tmp_path):
 
 
 def test_non_finite_coordinates_are_refused_by_entry_and_field_in_process():
-    for bad_value in (float("nan"), float("inf")):
+    for bad_value, text in ((float("nan"), "NaN"), (float("inf"), "Infinity")):
         doc = good_doc()
         doc["paths"][0]["waypoints"][1] = [bad_value, 3.0]
-        with pytest.raises(uavvlc.InputError, match=re.escape("paths[0].waypoints[1]: coordinates must be finite")):
+        message = f"paths[0].waypoints[1][0]: {text} is not a number; allowed: finite coordinates in [0, 100]"
+        with pytest.raises(uavvlc.InputError, match=re.escape(message)):
             uavvlc.score_paths(doc)
 
 
 def test_write_paths_refuses_nan_naming_the_entry(tmp_path):
     e = uavvlc.path_entry("mine", 4, 1, [[0.0, 0.0], [float("nan"), 1.0]])
-    with pytest.raises(ValueError, match=r"paths\[0\]\.waypoints\[1\]"):
+    with pytest.raises(ValueError, match=re.escape("paths[0].waypoints[1][0]: NaN is not a number")):
         uavvlc.write_paths(str(tmp_path / "p.json"), [e])
     assert os.listdir(tmp_path) == []
 
 
-def test_nan_and_overflowing_numbers_are_malformed_json_exit_2(bench_all, tmp_path):
-    for text in ('{"schema": "uavvlc.paths/1", "paths": [NaN]}', '{"schema": "uavvlc.paths/1", "paths": [1e999]}'):
-        r, out = score_cli(bench_all, tmp_path, text)
-        assert r.returncode == 2 and "malformed JSON" in r.stderr and not out.exists()
+def test_write_paths_refuses_nan_or_infinity_anywhere_before_writing(tmp_path):
+    good = uavvlc.path_entry("mine", 4, 1, [[0.0, 0.0], [1.0, 1.0]])
+    for entry, where in ((uavvlc.path_entry("mine", 4, 2, [[0.0, 0.0]], plan_time_s=float("inf")), "paths[1].plan_time_s: Infinity"),
+                         (uavvlc.path_entry("mine", 4, 2, [[0.0, 0.0]], info={"loss": [1.0, float("-inf")]}),
+                          "paths[1].info.loss[1]: -Infinity")):
+        with pytest.raises(ValueError, match=re.escape(where + " is not a number")):
+            uavvlc.write_paths(str(tmp_path / "p.json"), [good, entry])
+        assert os.listdir(tmp_path) == []
+    with pytest.raises(ValueError, match=re.escape("config.env.D_m: NaN is not a number")):
+        uavvlc.write_paths(str(tmp_path / "p.json"), [good], env={"D_m": float("nan")})
+    assert os.listdir(tmp_path) == []
+
+
+def test_a_nan_written_by_json_dump_exits_2_naming_the_entry_and_field(bench_all, tmp_path):
+    doc = good_doc()
+    doc["paths"].append(uavvlc.path_entry("mine", 4, 2, [[0.0, 0.0], [5.0, 5.0], [float("nan"), 3.0]]))
+    r, out = score_cli(bench_all, tmp_path, json.dumps(doc))  # Python's default: allow_nan=True writes NaN
+    assert r.returncode == 2, r.stderr
+    assert "paths[1].waypoints[2][0]: NaN is not a number; allowed: finite coordinates in [0, 100]" in r.stderr
+    assert not out.exists()
+
+
+def test_overflowing_numbers_are_malformed_json_exit_2(bench_all, tmp_path):
+    r, out = score_cli(bench_all, tmp_path, '{"schema": "uavvlc.paths/1", "paths": [1e999]}')
+    assert r.returncode == 2 and "malformed JSON" in r.stderr and not out.exists()
