@@ -122,7 +122,7 @@ Path waypoints_field(const nlohmann::json& e, const std::string& where, const Sc
     const auto& p = e.at("waypoints")[k];
     const std::string wk = w + "[" + std::to_string(k) + "]";
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) fail(wk, describe(p) + " must be [x, y]");
-    // NaN / Infinity: written by Python's json.dump (read by read_paths_text) or passed in process.
+    // NaN / Infinity: written by Python's json.dump (read by parse_paths_text) or passed in process.
     for (int c = 0; c < 2; ++c)
       if (non_finite(p[c])) fail_non_finite(wk + "[" + std::to_string(c) + "]", p[c], "finite coordinates in [0, " + number_text(sc.area_m) + "]");
     const Vec2 v{p[0].get<double>(), p[1].get<double>()};
