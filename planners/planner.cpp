@@ -57,6 +57,12 @@ void Planner::bind(ParamSpec spec, std::function<void(const nlohmann::json&)> as
   bindings_.push_back({std::move(spec), std::move(assign)});
 }
 
+void Planner::declare_params_of(const Planner& inner, nlohmann::json& values) {
+  values = nlohmann::json::object();
+  for (const auto& b : inner.bindings_)
+    bind(b.spec, [&values, key = b.spec.name](const nlohmann::json& v) { values[key] = v; });
+}
+
 std::vector<ParamSpec> Planner::declared_params() const {
   std::vector<ParamSpec> out;
   for (const auto& b : bindings_) out.push_back(b.spec);

@@ -43,7 +43,7 @@ class TerminationCondition {
 
 /// A declared parameter as bench_all lists, validates and records it: its name, its default
 /// (whose JSON type is the parameter's type), the inclusive range of a number, the choices of a
-/// string. New planners declare parameters with Planner::declare_param, which fills this in.
+/// string. Planner::declare_param fills it in; planners do not write one themselves.
 struct ParamSpec {
   std::string name;
   nlohmann::json default_value;
@@ -70,8 +70,8 @@ class Planner {
 
   /// The registered name (planners/planners.def); the registry sets it, do not override.
   virtual std::string name() const { return name_; }
-  /// Every declared parameter; by default those bound with declare_param.
-  virtual std::vector<ParamSpec> declared_params() const;
+  /// Every parameter bound with declare_param, in declaration order.
+  std::vector<ParamSpec> declared_params() const;
   /// Plans a path from s.start. Stop on own budgets; check stop() in long loops.
   virtual PlanOutput solve(const Scenario& s, std::uint64_t seed, const TerminationCondition& stop) = 0;
 
@@ -108,12 +108,10 @@ class Planner {
     });
   }
 
-  // Looks a value up by name: the compatibility path for planners that declare ParamSpecs by
-  // overriding declared_params() instead of binding fields.
-  template <class T>
-  T param(const std::string& key) const {
-    return params().at(key).get<T>();
-  }
+  // Declares every parameter of `inner` as this planner's own (same names, types, ranges and
+  // help); set_params writes their values in force into `values`, ready for
+  // inner.set_params(values). For a planner built around another (planners/hybrid/).
+  void declare_params_of(const Planner& inner, nlohmann::json& values);
 
  private:
   friend std::unique_ptr<Planner> make_planner(const std::string& name);

@@ -80,18 +80,25 @@ class GoldenSweep : public ::testing::TestWithParam<Sweep> {};
 TEST_P(GoldenSweep, ReproducesItsPinnedDocument) {
   const Sweep& sw = GetParam();
   const fs::path file = kGoldenDir / (sw.name + ".json");
+  // bench_all links the same build_info_json() as this test: its platform is known before the
+  // sweep runs, so a build on another platform skips without spending the sweep's time.
+  const json here = golden::platform_of(build_info_json());
+  json golden;
+  if (!blessing()) {
+    ASSERT_TRUE(fs::exists(file)) << file << " is missing: create it with bash tools/bless_golden.sh";
+    golden = read_json(file);
+    ASSERT_EQ(golden.at("args"), json(sw.args))
+        << "the sweep changed in sweeps.json: re-bless with bash tools/bless_golden.sh";
+    if (golden.at("platform") != here)
+      GTEST_SKIP() << "different platform: pinned on " << golden.at("platform").dump() << ", this build is "
+                   << here.dump() << " (OMPL's simplifier draws through the standard library's distributions and "
+                   << "the compiler may contract floating-point operations differently, so results are pinned "
+                   << "for one platform only; bash tools/bless_golden.sh pins this one)";
+  }
   const json doc = run_sweep(sw);
   ASSERT_TRUE(doc.is_object());
+  ASSERT_EQ(golden::platform_of(doc.at("config").at("build")), here) << "bench_all was built for another platform";
   if (blessing()) return bless(sw, doc, file);
-  ASSERT_TRUE(fs::exists(file)) << file << " is missing: create it with bash tools/bless_golden.sh";
-  const json golden = read_json(file);
-  ASSERT_EQ(golden.at("args"), json(sw.args)) << "the sweep changed in sweeps.json: re-bless with bash tools/bless_golden.sh";
-  const json here = golden::platform_of(doc.at("config").at("build"));
-  if (golden.at("platform") != here)
-    GTEST_SKIP() << "different platform: pinned on " << golden.at("platform").dump() << ", this build is "
-                 << here.dump() << " (OMPL's simplifier draws through the standard library's distributions and "
-                 << "the compiler may contract floating-point operations differently, so results are pinned "
-                 << "for one platform only; bash tools/bless_golden.sh pins this one)";
   const auto diffs = golden::diff(golden.at("document"), golden::pinned(doc));
   EXPECT_TRUE(diffs.empty()) << golden::format(diffs)
                              << "If the change is intended: bash tools/bless_golden.sh, commit tests/golden/ "

@@ -176,3 +176,34 @@ TEST(PlannerParams, BadValuesNameTheParameterAndTheAllowedValues) {
               ThrowsMessage<InputError>(HasSubstr("planners.probe.widht is not a parameter of probe; known: width, count")));
   EXPECT_EQ(p.width, 0.5);  // nothing changed by a rejected set
 }
+
+namespace {
+// A planner built around a Probe: the Probe's parameters plus one of its own.
+class Wrapper final : public Planner {
+ public:
+  Wrapper() {
+    declare_params_of(Probe{}, inner);
+    declare_param("own", own, {0.0, 1.0}, "the wrapper's own");
+  }
+  std::string name() const override { return "wrapper"; }
+  PlanOutput solve(const Scenario&, std::uint64_t, const TerminationCondition&) override { return {}; }
+
+  nlohmann::json inner;
+  double own = 0.25;
+};
+}  // namespace
+
+TEST(PlannerParams, AWrapperDeclaresTheInnerPlannersParametersAndCollectsTheirValues) {
+  Wrapper w;
+  std::vector<std::string> names;
+  for (const auto& s : w.declared_params()) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"width", "count", "flag", "mode", "shape", "own"}));
+  w.set_params({{"count", 4}, {"own", 0.5}});
+  EXPECT_EQ(w.inner, nlohmann::json({{"width", 0.5}, {"count", 4}, {"flag", false}, {"mode", "a"}, {"shape", "square"}}));
+  EXPECT_EQ(w.own, 0.5);
+  Probe p;
+  p.set_params(w.inner);  // the values collected are a valid parameter set of the inner planner
+  EXPECT_EQ(p.count, 4);
+  EXPECT_THAT([&] { w.set_params({{"count", 9}}); },
+              ThrowsMessage<InputError>(HasSubstr("planners.wrapper.count = 9 is out of range")));
+}

@@ -7,6 +7,7 @@
 #include "env/errors.hpp"
 #include "env/mission.hpp"
 #include "planners/registry.hpp"
+#include "planners/td3/td3_planner.hpp"
 
 using namespace uavvlc;
 
@@ -139,4 +140,18 @@ TEST(Td3Planner, BadParametersAreNamed) {
   const Scenario sc = make_scenario(ch, 3, ch.optimal_altitude(), 1);
   EXPECT_THAT([&] { p->solve(sc, 1, TerminationCondition()); },
               ThrowsMessage<InputError>(HasSubstr("planners.td3.hidden = \"64,x\": must be comma-separated layer widths")));
+}
+
+TEST(Td3Planner, ItsEnvironmentComesFromItsParametersAndOnlyATd3PlannerHasOne) {
+  auto p = make_planner("td3-paper");
+  p->set_params({{"step_cap", 77}, {"kappa_dis", 0.5}, {"nearest_k", 2}});
+  const td3::EnvOptions e = td3::env_options(*p);
+  EXPECT_EQ(e.step_cap, 77);
+  EXPECT_EQ(e.reward.kappa_dis, 0.5);
+  EXPECT_FALSE(e.reward.difference);  // td3-paper: the level reward as printed
+  EXPECT_EQ(e.encoding.nearest_k, 2);
+  EXPECT_FALSE(e.encoding.vector_action);
+  EXPECT_TRUE(td3::env_options(*make_planner("td3")).reward.difference);
+  EXPECT_THAT([] { td3::env_options(*make_planner("scan")); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("planner scan: not a td3 planner")));
 }

@@ -128,6 +128,49 @@ std::vector<std::string> parse_name_list(const std::string& text) {
   return out;
 }
 
+namespace {
+
+// The `sweep` object of a config: planners, GU counts, altitudes, seeds.
+void merge_sweep(SweepSpec& sweep, const nlohmann::json& v) {
+  if (!v.is_object()) throw InputError("config.sweep must be an object");
+  for (const auto& [sk, sv] : v.items()) {
+    if (sk == "planners") {
+      if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.planners must be a non-empty array");
+      sweep.planners.clear();
+      for (const auto& n : sv) {
+        if (!n.is_string()) throw InputError("config.sweep.planners: entries must be planner names");
+        sweep.planners.push_back(n.get<std::string>());
+      }
+    } else if (sk == "gu_counts") {
+      if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.gu_counts must be a non-empty array");
+      sweep.gu_counts.clear();
+      for (const auto& n : sv) {
+        // Range-checked as 64-bit first: 4294967306 must not wrap to 10.
+        if (!n.is_number_integer() || n.get<std::int64_t>() < 1 || n.get<std::int64_t>() > kMaxGuCount ||
+            (n.is_number_unsigned() && n.get<std::uint64_t>() > static_cast<std::uint64_t>(kMaxGuCount)))
+          throw InputError("config.sweep.gu_counts: entries must be integers in [1, " +
+                           std::to_string(kMaxGuCount) + "]");
+        sweep.gu_counts.push_back(n.get<int>());
+      }
+    } else if (sk == "altitudes") {
+      if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.altitudes must be a non-empty array");
+      for (const auto& a : sv) check_altitude_entry(a);
+      sweep.altitudes = sv.get<std::vector<nlohmann::json>>();
+    } else if (sk == "seeds") {
+      if (!sv.is_number_integer() || sv.get<std::int64_t>() < 1 || sv.get<std::int64_t>() > 100000 ||
+          (sv.is_number_unsigned() && sv.get<std::uint64_t>() > 100000u))
+        throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
+      sweep.seeds = sv.get<int>();
+    } else if (sk == "altitudes_m") {
+      // informational (the resolved altitudes), ignored on input
+    } else {
+      throw InputError("config.sweep." + sk +
+                       " is not a known key; known: planners, gu_counts, altitudes, seeds");
+    }
+  }
+}
+}  // namespace
+
 void merge_config(BenchConfig& c, const nlohmann::json& patch) {
   if (!patch.is_object()) throw InputError("config must be a JSON object");
   for (const auto& [key, v] : patch.items()) {
@@ -150,42 +193,7 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
         for (const auto& [k, x] : params.items()) c.planners[name][k] = x;
       }
     } else if (key == "sweep") {
-      if (!v.is_object()) throw InputError("config.sweep must be an object");
-      for (const auto& [sk, sv] : v.items()) {
-        if (sk == "planners") {
-          if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.planners must be a non-empty array");
-          c.sweep.planners.clear();
-          for (const auto& n : sv) {
-            if (!n.is_string()) throw InputError("config.sweep.planners: entries must be planner names");
-            c.sweep.planners.push_back(n.get<std::string>());
-          }
-        } else if (sk == "gu_counts") {
-          if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.gu_counts must be a non-empty array");
-          c.sweep.gu_counts.clear();
-          for (const auto& n : sv) {
-            // Range-checked as 64-bit first: 4294967306 must not wrap to 10.
-            if (!n.is_number_integer() || n.get<std::int64_t>() < 1 || n.get<std::int64_t>() > kMaxGuCount ||
-                (n.is_number_unsigned() && n.get<std::uint64_t>() > static_cast<std::uint64_t>(kMaxGuCount)))
-              throw InputError("config.sweep.gu_counts: entries must be integers in [1, " +
-                               std::to_string(kMaxGuCount) + "]");
-            c.sweep.gu_counts.push_back(n.get<int>());
-          }
-        } else if (sk == "altitudes") {
-          if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.altitudes must be a non-empty array");
-          for (const auto& a : sv) check_altitude_entry(a);
-          c.sweep.altitudes = sv.get<std::vector<nlohmann::json>>();
-        } else if (sk == "seeds") {
-          if (!sv.is_number_integer() || sv.get<std::int64_t>() < 1 || sv.get<std::int64_t>() > 100000 ||
-              (sv.is_number_unsigned() && sv.get<std::uint64_t>() > 100000u))
-            throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
-          c.sweep.seeds = sv.get<int>();
-        } else if (sk == "altitudes_m") {
-          // informational (the resolved altitudes), ignored on input
-        } else {
-          throw InputError("config.sweep." + sk +
-                           " is not a known key; known: planners, gu_counts, altitudes, seeds");
-        }
-      }
+      merge_sweep(c.sweep, v);
     } else if (key == "record_paths") {
       if (!v.is_boolean()) throw InputError("config.record_paths must be true or false");
       c.record_paths = v.get<bool>();

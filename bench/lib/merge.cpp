@@ -12,8 +12,11 @@
 
 namespace uavvlc {
 
-nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names) {
-  if (docs.empty()) throw InputError("merge: needs at least one shard document");
+namespace {
+
+// Checks that `docs` are the complete shards 1..N of one sweep (same config, each shard
+// once, every run naming its cell); InputError naming the file otherwise.
+void check_shards(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names) {
   std::map<int, std::string> seen;  // shard index -> file
   int count = 0;
   for (std::size_t i = 0; i < docs.size(); ++i) {
@@ -48,17 +51,13 @@ nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const st
   for (int k = 1; k <= count; ++k)
     if (!seen.count(k))
       throw InputError("merge: shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
+}
 
-  // Rebuild the sweep from the shared config, exactly as bench_all --config does.
-  BenchConfig cfg;
-  merge_config(cfg, docs[0]["config"]);
-  finalize(cfg);
-  const Channel ch(cfg.env);
-  const auto alts = resolve_altitudes(cfg, ch);
-  const auto cells = make_cells(cfg, alts);
+// Every shard's runs put in the place of their cell; each cell filled exactly once.
+Results place_runs(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names,
+                   const std::vector<Cell>& cells) {
   std::map<std::string, std::size_t> index;
   for (std::size_t k = 0; k < cells.size(); ++k) index[cell_key(cells[k])] = k;
-
   Results results(cells.size());
   for (std::size_t i = 0; i < docs.size(); ++i) {
     const auto& runs = docs[i]["runs"];
@@ -72,6 +71,22 @@ nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const st
   }
   for (std::size_t k = 0; k < cells.size(); ++k)
     if (!results[k]) throw InputError("merge: cell " + cell_key(cells[k]) + " is in no shard");
+  return results;
+}
+
+}  // namespace
+
+nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names) {
+  if (docs.empty()) throw InputError("merge: needs at least one shard document");
+  check_shards(docs, names);
+  // Rebuild the sweep from the shared config, exactly as bench_all --config does.
+  BenchConfig cfg;
+  merge_config(cfg, docs[0]["config"]);
+  finalize(cfg);
+  const Channel ch(cfg.env);
+  const auto alts = resolve_altitudes(cfg, ch);
+  const auto cells = make_cells(cfg, alts);
+  const Results results = place_runs(docs, names, cells);
 
   nlohmann::json doc = sweep_document(cfg, ch, alts, cells, ShardSpec{}, results);
   // The shards' build, not the merging binary's: the numbers come from there.

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -97,89 +98,107 @@ std::string altitude_text(double h) {
   return b;
 }
 
+// The runs of one experiment (gu_count, altitude), grouped by planner.
+using Runs = std::vector<const nlohmann::json*>;
+struct Experiment {
+  int gu_count;
+  double altitude_m;
+  Runs all;  // in document order
+  std::map<std::string, Runs> by_planner;
+};
+
+// The document's experiments in the order their first run appears.
+std::vector<Experiment> experiments(const nlohmann::json& runs) {
+  std::vector<Experiment> out;
+  std::map<std::pair<int, double>, std::size_t> index;
+  for (const auto& r : runs) {
+    const std::pair<int, double> e{r.at("gu_count").get<int>(), r.at("altitude_m").get<double>()};
+    const auto [it, fresh] = index.emplace(e, out.size());
+    if (fresh) out.push_back({e.first, e.second, {}, {}});
+    out[it->second].all.push_back(&r);
+    out[it->second].by_planner[r.at("planner").get<std::string>()].push_back(&r);
+  }
+  return out;
+}
+
+// The log's header: the experiment's properties, the setup (the full bench config, enough
+// to rerun it with --config), the run counts and the status enum.
+void write_header(std::ostream& o, const Experiment& e, const nlohmann::json& config, const std::string& host,
+                  const std::string& date) {
+  double total = 0;
+  for (const auto* r : e.all)
+    if (r->contains("plan_time_s") && (*r)["plan_time_s"].is_number()) total += (*r)["plan_time_s"].get<double>();
+  std::size_t per_planner = 0;
+  for (const auto& [p, rs] : e.by_planner) per_planner = std::max(per_planner, rs.size());
+  o << "uavvlc version " << kSchema << "\n";
+  o << "Experiment uavvlc_I" << e.gu_count << "_h" << altitude_text(e.altitude_m) << "\n";
+  o << "3 experiment properties\n";
+  o << "gu_count INTEGER = " << e.gu_count << "\n";
+  o << "altitude_m REAL = " << num(e.altitude_m) << "\n";
+  o << "seeds INTEGER = " << config.at("sweep").value("seeds", 0) << "\n";
+  o << "Running on " << host << "\n";
+  o << "Starting at " << date << "\n";
+  o << "<<<|\n" << config.dump(1) << "\n|>>>\n";
+  o << "<<<|\n" << (config.contains("build") ? config["build"].dump() : std::string("{}")) << "\n|>>>\n";
+  o << "0 is the random seed\n";  // seeds are per run (the `seed` property)
+  o << "0 seconds per run\n";     // planners stop on iteration budgets, not on a time limit
+  o << "0 MB per run\n";
+  o << per_planner << " runs per planner\n";
+  o << num(total) << " seconds spent to collect the data\n";
+  o << "1 enum types\n";
+  o << "status";
+  for (const auto& st : kStatus) o << "|" << st;
+  o << "\n";
+}
+
+// One planner's block: its parameters as common properties, then one line per run.
+void write_planner(std::ostream& o, const std::string& p, const Runs& prs, const nlohmann::json& config) {
+  o << p << "\n";
+  const auto params = config.contains("planners") && config["planners"].contains(p) ? config["planners"][p]
+                                                                                     : nlohmann::json::object();
+  o << params.size() << " common properties\n";
+  for (const auto& [k, v] : params.items())
+    o << k << " " << ompl_type(v) << " = " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
+  bool gap = false, lb = false;
+  for (const auto* r : prs) {
+    gap = gap || r->contains("gap");
+    lb = lb || r->contains("lower_bound_m");
+  }
+  const auto cols = columns(gap, lb);
+  o << cols.size() << " properties for each run\n";
+  for (const auto& c : cols) o << c.decl << "\n";
+  o << prs.size() << " runs\n";
+  for (const auto* r : prs) {
+    for (const auto& c : cols) o << c.value(*r) << "; ";
+    o << "\n";
+  }
+  o << ".\n";
+}
+
+// The experiment's planners: the sweep's order first, then any other (a merged document).
+std::vector<std::string> planner_order(const Experiment& e, const nlohmann::json& config) {
+  std::vector<std::string> planners;
+  for (const auto& p : config.at("sweep").at("planners").get<std::vector<std::string>>())
+    if (e.by_planner.count(p)) planners.push_back(p);
+  for (const auto& [p, v] : e.by_planner)
+    if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
+  return planners;
+}
+
 }  // namespace
 
 std::vector<OmplExperiment> ompl_logs(const nlohmann::json& doc, const std::string& prefix) {
   const auto& config = doc.at("config");
-  const auto& runs = doc.at("runs");
-  std::vector<std::string> planner_order = config.at("sweep").at("planners").get<std::vector<std::string>>();
-
-  // Experiments in the order their first run appears.
-  std::vector<std::pair<int, double>> exps;
-  std::map<std::pair<int, double>, std::vector<const nlohmann::json*>> by_exp;
-  for (const auto& r : runs) {
-    const std::pair<int, double> e{r.at("gu_count").get<int>(), r.at("altitude_m").get<double>()};
-    if (!by_exp.count(e)) exps.push_back(e);
-    by_exp[e].push_back(&r);
-  }
-
   const std::string host = hostname(), date = now_text();
   std::set<std::string> used;
   std::vector<OmplExperiment> out;
-  for (const auto& e : exps) {
-    const auto& rs = by_exp[e];
-    std::map<std::string, std::vector<const nlohmann::json*>> by_planner;
-    double total = 0;
-    for (const auto* r : rs) {
-      by_planner[r->at("planner").get<std::string>()].push_back(r);
-      if (r->contains("plan_time_s") && (*r)["plan_time_s"].is_number()) total += (*r)["plan_time_s"].get<double>();
-    }
-    std::size_t per_planner = 0;
-    for (const auto& [p, v] : by_planner) per_planner = std::max(per_planner, v.size());
-
-    const std::string name = "uavvlc_I" + std::to_string(e.first) + "_h" + altitude_text(e.second);
+  for (const auto& e : experiments(doc.at("runs"))) {
     std::ostringstream o;
-    o << "uavvlc version " << kSchema << "\n";
-    o << "Experiment " << name << "\n";
-    o << "3 experiment properties\n";
-    o << "gu_count INTEGER = " << e.first << "\n";
-    o << "altitude_m REAL = " << num(e.second) << "\n";
-    o << "seeds INTEGER = " << config.at("sweep").value("seeds", 0) << "\n";
-    o << "Running on " << host << "\n";
-    o << "Starting at " << date << "\n";
-    // The setup: the full bench config, enough to rerun the experiment with --config.
-    o << "<<<|\n" << config.dump(1) << "\n|>>>\n";
-    o << "<<<|\n" << (config.contains("build") ? config["build"].dump() : std::string("{}")) << "\n|>>>\n";
-    o << "0 is the random seed\n";  // seeds are per run (the `seed` property)
-    o << "0 seconds per run\n";     // planners stop on iteration budgets, not on a time limit
-    o << "0 MB per run\n";
-    o << per_planner << " runs per planner\n";
-    o << num(total) << " seconds spent to collect the data\n";
-    o << "1 enum types\n";
-    o << "status";
-    for (const auto& s : kStatus) o << "|" << s;
-    o << "\n";
-
-    std::vector<std::string> planners;
-    for (const auto& p : planner_order)
-      if (by_planner.count(p)) planners.push_back(p);
-    for (const auto& [p, v] : by_planner)
-      if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
+    write_header(o, e, config, host, date);
+    const auto planners = planner_order(e, config);
     o << planners.size() << " planners\n";
-    for (const auto& p : planners) {
-      const auto& prs = by_planner[p];
-      o << p << "\n";
-      const auto params = config.contains("planners") && config["planners"].contains(p) ? config["planners"][p]
-                                                                                         : nlohmann::json::object();
-      o << params.size() << " common properties\n";
-      for (const auto& [k, v] : params.items())
-        o << k << " " << ompl_type(v) << " = " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
-      bool gap = false, lb = false;
-      for (const auto* r : prs) {
-        gap = gap || r->contains("gap");
-        lb = lb || r->contains("lower_bound_m");
-      }
-      const auto cols = columns(gap, lb);
-      o << cols.size() << " properties for each run\n";
-      for (const auto& c : cols) o << c.decl << "\n";
-      o << prs.size() << " runs\n";
-      for (const auto* r : prs) {
-        for (const auto& c : cols) o << c.value(*r) << "; ";
-        o << "\n";
-      }
-      o << ".\n";
-    }
-    std::string file = prefix + ".I" + std::to_string(e.first) + ".h" + altitude_text(e.second);
+    for (const auto& p : planners) write_planner(o, p, e.by_planner.at(p), config);
+    std::string file = prefix + ".I" + std::to_string(e.gu_count) + ".h" + altitude_text(e.altitude_m);
     if (used.count(file)) file += "." + std::to_string(out.size());
     used.insert(file);
     out.push_back({file + ".log", o.str()});

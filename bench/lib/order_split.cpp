@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <iomanip>
 #include <map>
-#include <set>
 #include <sstream>
 
+#include "bench/lib/summary_table.hpp"
 #include "env/errors.hpp"
 #include "planners/cetsp/touching.hpp"
 
@@ -91,43 +91,18 @@ void add_split_means(const nlohmann::json& runs, nlohmann::json& summary) {
 }
 
 std::string split_table(const nlohmann::json& summary) {
-  std::vector<std::string> planners;
-  std::vector<double> alts;
-  std::set<int> gus;
-  std::map<std::string, const nlohmann::json*> cell;
-  for (const auto& s : summary) {
-    if (!s.contains("n_split")) continue;
-    const auto p = s.at("planner").get<std::string>();
-    const double h = s.at("altitude_m").get<double>();
-    if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
-    if (std::find(alts.begin(), alts.end(), h) == alts.end()) alts.push_back(h);
-    gus.insert(s.at("gu_count").get<int>());
-    cell[nlohmann::json({p, s.at("gu_count"), h}).dump()] = &s;
-  }
-  std::ostringstream o;
-  for (double h : alts) {
-    o << "Excess over the best known flight [%], mean order part + routing part over the best known, h = "
-      << std::fixed << std::setprecision(2) << h << " m\n";
-    o << std::setw(5) << "I";
-    for (const auto& p : planners) o << " | " << std::setw(15) << p;
-    o << "\n";
-    for (int I : gus) {
-      o << std::setw(5) << I;
-      for (const auto& p : planners) {
-        const auto it = cell.find(nlohmann::json({p, I, h}).dump());
-        std::ostringstream e;
-        if (it == cell.end() || it->second->at("order_excess_mean").is_null())
-          e << "-";
-        else
-          e << std::fixed << std::setprecision(1) << 100 * it->second->at("order_excess_mean").get<double>()
-            << " + " << 100 * it->second->at("routing_over_best_mean").get<double>();
-        o << " | " << std::setw(15) << e.str();
-      }
-      o << "\n";
-    }
-    o << "\n";
-  }
-  return o.str();
+  SummaryTable t;
+  t.title = "Excess over the best known flight [%], mean order part + routing part over the best known";
+  t.column_width = 15;
+  t.takes = [](const nlohmann::json& row) { return row.contains("n_split"); };
+  t.cell = [](const nlohmann::json* row) {
+    if (!row || row->at("order_excess_mean").is_null()) return std::string("-");
+    std::ostringstream e;
+    e << std::fixed << std::setprecision(1) << 100 * row->at("order_excess_mean").get<double>() << " + "
+      << 100 * row->at("routing_over_best_mean").get<double>();
+    return e.str();
+  };
+  return format_summary_table(summary, t);
 }
 
 }  // namespace uavvlc

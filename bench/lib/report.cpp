@@ -12,11 +12,11 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <set>
 #include <sstream>
 
 #include "bench/lib/order_split.hpp"
 #include "bench/lib/platform.hpp"
+#include "bench/lib/summary_table.hpp"
 #include "env/errors.hpp"
 
 namespace uavvlc {
@@ -140,43 +140,11 @@ std::string table_entry(const nlohmann::json& s) {
 }  // namespace
 
 std::string paper_table(const nlohmann::json& summary) {
-  std::vector<std::string> planners;
-  std::vector<double> alts;
-  std::set<int> gus;
-  std::map<std::string, const nlohmann::json*> cell;
-  for (const auto& s : summary) {
-    const auto p = s.at("planner").get<std::string>();
-    const double h = s.at("altitude_m").get<double>();
-    if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
-    if (std::find(alts.begin(), alts.end(), h) == alts.end()) alts.push_back(h);
-    gus.insert(s.at("gu_count").get<int>());
-    cell[nlohmann::json({p, s.at("gu_count"), h}).dump()] = &s;
-  }
-  std::ostringstream o;
-  for (double h : alts) {
-    o << "Total flight distance [m], mean +- std over runs that served every GU (served/total), h = "
-      << std::fixed << std::setprecision(2) << h << " m\n";
-    o << std::setw(5) << "I";
-    for (const auto& p : planners) o << " | " << std::setw(24) << p;
-    o << "\n";
-    for (int I : gus) {
-      o << std::setw(5) << I;
-      for (const auto& p : planners) {
-        const auto it = cell.find(nlohmann::json({p, I, h}).dump());
-        std::ostringstream e;
-        if (it == cell.end()) {
-          e << "-";
-        } else {
-          e << table_entry(*it->second);
-        }
-        o << " | " << std::setw(24) << e.str();
-      }
-      o << "\n";
-    }
-    o << "\n";
-  }
-  o << split_table(summary);  // empty without the order split
-  return o.str();
+  SummaryTable t;
+  t.title = "Total flight distance [m], mean +- std over runs that served every GU (served/total)";
+  t.column_width = 24;
+  t.cell = [](const nlohmann::json* row) { return row ? table_entry(*row) : std::string("-"); };
+  return format_summary_table(summary, t) + split_table(summary);  // split_table: empty without the order split
 }
 
 void check_writable(const std::string& path, const std::string& flag) {

@@ -34,22 +34,34 @@ namespace {
 using cetsp::Disk;
 using cetsp::TouchingResult;
 
+// Every parameter of cetsp; CetspPlanner's constructor binds each to its name.
+struct CetspOptions {
+  double margin = 1e-6;
+  int starts = 8, held_karp_max = 12, max_rounds = 20, exact_max = 8, exact_node_budget = 40000, reinsert_max = 14,
+      bnb_max = 40, bnb_nodes = 3000, budget = 300;
+};
+
+/// cetsp: multi-start order and touching-point search for the Close-Enough TSP (see above).
 class CetspPlanner final : public Planner {
  public:
-  std::string name() const override { return "cetsp"; }
-  std::vector<ParamSpec> declared_params() const override {
-    return {{"margin", 1e-6, 0.0, 0.1, {}, "relative shrink of each service disk for the aim points (rounding slack)"},
-            {"starts", 8, 1, 1000, {}, "starting orders (Held-Karp or nearest neighbour, then random)"},
-            {"held_karp_max", 12, 0, 16, {}, "exact Held-Karp order on GU positions up to this many GUs"},
-            {"max_rounds", 20, 1, 1000, {}, "order / touching-point alternations per start"},
-            {"exact_max", 8, 0, 12, {}, "up to this many disks: branch and bound over all orders instead"},
-            {"exact_node_budget", 40000, 1, 100000000, {}, "prefix evaluations of that branch and bound"},
-            {"reinsert_max", 14, 0, 100, {},
-             "up to this many disks: finish with moves of one disk scored by re-optimised touching points"},
-            {"bnb_max", 40, 0, 1000, {}, "up to this many disks: the order branch and bound (order_bnb.hpp) too"},
-            {"bnb_nodes", 3000, 1, 100000000, {}, "fixed-order evaluations of that branch and bound"},
-            {"budget", 300, 0, 10000000, {},
-             "iterated local search kicks after the starts (bench_all --instance raises the default to 2000)"}};
+  CetspPlanner() {
+    declare_param("margin", o_.margin, {0.0, 0.1},
+                  "relative shrink of each service disk for the aim points (rounding slack)");
+    declare_param("starts", o_.starts, {1, 1000}, "starting orders (Held-Karp or nearest neighbour, then random)");
+    declare_param("held_karp_max", o_.held_karp_max, {0, 16},
+                  "exact Held-Karp order on GU positions up to this many GUs");
+    declare_param("max_rounds", o_.max_rounds, {1, 1000}, "order / touching-point alternations per start");
+    declare_param("exact_max", o_.exact_max, {0, 12},
+                  "up to this many disks: branch and bound over all orders instead");
+    declare_param("exact_node_budget", o_.exact_node_budget, {1, 100000000},
+                  "prefix evaluations of that branch and bound");
+    declare_param("reinsert_max", o_.reinsert_max, {0, 100},
+                  "up to this many disks: finish with moves of one disk scored by re-optimised touching points");
+    declare_param("bnb_max", o_.bnb_max, {0, 1000},
+                  "up to this many disks: the order branch and bound (order_bnb.hpp) too");
+    declare_param("bnb_nodes", o_.bnb_nodes, {1, 100000000}, "fixed-order evaluations of that branch and bound");
+    declare_param("budget", o_.budget, {0, 10000000},
+                  "iterated local search kicks after the starts (bench_all --instance raises the default to 2000)");
   }
 
   PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override {
@@ -58,7 +70,7 @@ class CetspPlanner final : public Planner {
       out.info["reason"] = "empty service region";
       return out;
     }
-    const std::vector<Disk> disks = disks_to_visit(sc, param<double>("margin"));
+    const std::vector<Disk> disks = disks_to_visit(sc, o_.margin);
     const int n = static_cast<int>(disks.size());
     out.info["disks_to_visit"] = n;
     if (n == 0) {
@@ -68,10 +80,10 @@ class CetspPlanner final : public Planner {
     }
     Rng rng(seed);
     Search srch = multi_start(sc.start, disks, sc.closed_tour, rng, stop);
-    if (n <= param<int>("exact_max")) exact_search(sc.start, disks, sc.closed_tour, stop, srch, out);
-    if (n <= param<int>("bnb_max")) order_search(sc.start, disks, sc.closed_tour, srch, out);
+    if (n <= o_.exact_max) exact_search(sc.start, disks, sc.closed_tour, stop, srch, out);
+    if (n <= o_.bnb_max) order_search(sc.start, disks, sc.closed_tour, srch, out);
     cetsp::IlsOptions io;
-    io.kicks = param<int>("budget");
+    io.kicks = o_.budget;
     const double before = srch.best.length;
     srch.best = cetsp::iterated_local_search(sc.start, disks, srch.best, sc.closed_tour, io, rng, stop);
     out.info["ils_gain_m"] = before - srch.best.length;
@@ -87,13 +99,15 @@ class CetspPlanner final : public Planner {
     out.info["active_disks"] = srch.best.active;
     out.info["starts_run"] = srch.starts_run;
     out.info["best_start"] = srch.best_start;
-    out.info["held_karp"] = n <= param<int>("held_karp_max");
+    out.info["held_karp"] = n <= o_.held_karp_max;
     out.info["repairs"] = repairs;
     out.info["reinsertions"] = srch.reinsertions;
     return out;
   }
 
  private:
+  CetspOptions o_;
+
   // The best tour of the search so far and how it was found.
   struct Search {
     TouchingResult best;
@@ -114,7 +128,7 @@ class CetspPlanner final : public Planner {
   // then random orders, each improved by 2-opt/Or-opt on the centres.
   std::vector<int> start_order(Vec2 s, const std::vector<Vec2>& centres, bool closed, int st, Rng& rng,
                                const std::function<bool()>& stop) const {
-    const int n = static_cast<int>(centres.size()), hk_max = param<int>("held_karp_max");
+    const int n = static_cast<int>(centres.size()), hk_max = o_.held_karp_max;
     std::vector<int> order;
     if (st == 0 && n <= hk_max) return cetsp::held_karp_order(s, centres, closed);
     if (st == 0 || (st == 1 && n <= hk_max)) {
@@ -134,7 +148,7 @@ class CetspPlanner final : public Planner {
                            const std::function<bool()>& stop) const {
     const int n = static_cast<int>(disks.size());
     TouchingResult t = touch(s, disks, order, closed);
-    for (int round = 0; round < param<int>("max_rounds"); ++round) {
+    for (int round = 0; round < o_.max_rounds; ++round) {
       std::vector<Vec2> pts(n);
       for (int k = 0; k < n; ++k) pts[t.order[k]] = t.points[k];
       std::vector<int> ord = t.order;
@@ -152,11 +166,11 @@ class CetspPlanner final : public Planner {
     const int n = static_cast<int>(disks.size());
     std::vector<Vec2> centres(n);
     for (int k = 0; k < n; ++k) centres[k] = disks[k].c;
-    const bool reinsert_here = n <= param<int>("reinsert_max") && n > param<int>("exact_max");
+    const bool reinsert_here = n <= o_.reinsert_max && n > o_.exact_max;
     const std::function<bool()> stop_fn = [&stop] { return stop(); };
     Search srch;
     srch.best.length = INFINITY;
-    for (int st = 0; st < param<int>("starts"); ++st) {
+    for (int st = 0; st < o_.starts; ++st) {
       if (st > 0 && stop()) break;
       TouchingResult t = alternate(s, disks, start_order(s, centres, closed, st, rng, stop_fn), closed, stop_fn);
       if (reinsert_here) srch.reinsertions += reinsert(s, disks, t, closed, stop);
@@ -173,7 +187,7 @@ class CetspPlanner final : public Planner {
   // leaf, with the disks it crosses put in place, replaces that tour when shorter.
   void order_search(Vec2 s, const std::vector<Disk>& disks, bool closed, Search& srch, PlanOutput& out) const {
     cetsp::OrderBnbOptions bo;
-    bo.node_budget = param<int>("bnb_nodes");
+    bo.node_budget = o_.bnb_nodes;
     bo.upper = srch.best.length;
     const auto r = cetsp::order_bnb(s, disks, closed, bo);
     out.info["bnb_complete"] = r.complete;
@@ -191,7 +205,7 @@ class CetspPlanner final : public Planner {
   void exact_search(Vec2 s, const std::vector<Disk>& disks, bool closed, const TerminationCondition& stop,
                     Search& srch, PlanOutput& out) const {
     cetsp::ExactOptions eo;
-    eo.node_budget = param<int>("exact_node_budget");
+    eo.node_budget = o_.exact_node_budget;
     const auto ex = cetsp::exact_cetsp(s, disks, closed, eo);
     out.info["exact_complete"] = ex.complete;
     out.info["exact_lower_m"] = ex.lower;
@@ -199,7 +213,7 @@ class CetspPlanner final : public Planner {
       srch.best = ex.best;
       srch.best_start = -2;
     }
-    if (!ex.complete && static_cast<int>(disks.size()) <= param<int>("reinsert_max"))
+    if (!ex.complete && static_cast<int>(disks.size()) <= o_.reinsert_max)
       srch.reinsertions += reinsert(s, disks, srch.best, closed, stop);
   }
 
@@ -296,6 +310,6 @@ class CetspPlanner final : public Planner {
 
 }  // namespace
 
-std::unique_ptr<Planner> make_cetsp() { return std::make_unique<CetspPlanner>(); }
-
 }  // namespace uavvlc
+
+UAVVLC_PLANNER_ALLOCATOR(cetsp) { return std::make_unique<uavvlc::CetspPlanner>(); }

@@ -7,26 +7,21 @@
 
 namespace uavvlc::cetsp {
 
-double held_karp(const std::vector<double>& from_start, const std::vector<double>& cost,
-                 const std::vector<double>& to_start, std::vector<int>* order) {
-  const int n = static_cast<int>(from_start.size());
-  if (n == 0) {
-    if (order) order->clear();
-    return 0.0;
-  }
-  if (n > kHeldKarpMax) throw std::invalid_argument("held_karp: too many nodes");
-  const bool closed = !to_start.empty();
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The Held-Karp table: dp[S * n + j] = shortest path from the start through set S ending at j (j in S).
+std::vector<double> held_karp_table(const std::vector<double>& from_start, const std::vector<double>& cost, int n) {
   const std::uint32_t full = (1u << n) - 1;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  // dp[S * n + j]: shortest path from the start through set S ending at j (j in S).
-  std::vector<double> dp(static_cast<std::size_t>(full + 1) * n, inf);
+  std::vector<double> dp(static_cast<std::size_t>(full + 1) * n, kInf);
   for (int j = 0; j < n; ++j) dp[(static_cast<std::size_t>(1u << j)) * n + j] = from_start[j];
   for (std::uint32_t S = 1; S <= full; ++S) {
     const double* row = &dp[static_cast<std::size_t>(S) * n];
     for (int j = 0; j < n; ++j) {
       if (!(S >> j & 1u)) continue;
       const double base = row[j];
-      if (base == inf) continue;
+      if (base == kInf) continue;
       const double* cj = &cost[static_cast<std::size_t>(j) * n];
       std::uint32_t rest = full & ~S;
       while (rest) {
@@ -38,38 +33,58 @@ double held_karp(const std::vector<double>& from_start, const std::vector<double
       }
     }
   }
-  double best = inf;
+  return dp;
+}
+
+// The order of the table's shortest path over all n nodes ending at `last`, traced back.
+std::vector<int> held_karp_trace(const std::vector<double>& dp, const std::vector<double>& cost, int n, int last) {
+  std::vector<int> order(n, -1);
+  std::uint32_t S = (1u << n) - 1;
+  int j = last;
+  for (int pos = n - 1; pos >= 0; --pos) {
+    order[pos] = j;
+    const std::uint32_t P = S & ~(1u << j);
+    if (!P) break;
+    const double target = dp[static_cast<std::size_t>(S) * n + j];
+    int prev = -1;
+    double bestd = kInf;
+    for (int i = 0; i < n; ++i) {
+      if (!(P >> i & 1u)) continue;
+      const double d = std::abs(dp[static_cast<std::size_t>(P) * n + i] + cost[static_cast<std::size_t>(i) * n + j] - target);
+      if (d < bestd) {
+        bestd = d;
+        prev = i;
+      }
+    }
+    S = P;
+    j = prev;
+  }
+  return order;
+}
+
+}  // namespace
+
+double held_karp(const std::vector<double>& from_start, const std::vector<double>& cost,
+                 const std::vector<double>& to_start, std::vector<int>* order) {
+  const int n = static_cast<int>(from_start.size());
+  if (n == 0) {
+    if (order) order->clear();
+    return 0.0;
+  }
+  if (n > kHeldKarpMax) throw std::invalid_argument("held_karp: too many nodes");
+  const bool closed = !to_start.empty();
+  const std::size_t full = (1u << n) - 1;
+  const std::vector<double> dp = held_karp_table(from_start, cost, n);
+  double best = kInf;
   int last = 0;
   for (int j = 0; j < n; ++j) {
-    const double v = dp[static_cast<std::size_t>(full) * n + j] + (closed ? to_start[j] : 0.0);
+    const double v = dp[full * n + j] + (closed ? to_start[j] : 0.0);
     if (v < best) {
       best = v;
       last = j;
     }
   }
-  if (order) {
-    order->assign(n, -1);
-    std::uint32_t S = full;
-    int j = last;
-    for (int pos = n - 1; pos >= 0; --pos) {
-      (*order)[pos] = j;
-      const std::uint32_t P = S & ~(1u << j);
-      if (!P) break;
-      const double target = dp[static_cast<std::size_t>(S) * n + j];
-      int prev = -1;
-      double bestd = inf;
-      for (int i = 0; i < n; ++i) {
-        if (!(P >> i & 1u)) continue;
-        const double d = std::abs(dp[static_cast<std::size_t>(P) * n + i] + cost[static_cast<std::size_t>(i) * n + j] - target);
-        if (d < bestd) {
-          bestd = d;
-          prev = i;
-        }
-      }
-      S = P;
-      j = prev;
-    }
-  }
+  if (order) *order = held_karp_trace(dp, cost, n, last);
   return best;
 }
 
@@ -117,65 +132,88 @@ std::vector<int> nearest_neighbour_order(Vec2 start, const std::vector<Vec2>& pt
   return order;
 }
 
+namespace {
+
+constexpr double kEps = 1e-10;
+
+// Positions along an order of pts: -1 is the start; n is the start (closed) or nothing (open).
+struct OrderGeometry {
+  const Vec2& start;
+  const std::vector<Vec2>& pts;
+  bool closed;
+
+  const Vec2* at(const std::vector<int>& o, int pos) const {
+    if (pos < 0) return &start;
+    if (pos >= static_cast<int>(o.size())) return closed ? &start : nullptr;
+    return &pts[o[pos]];
+  }
+  static double d(const Vec2* a, const Vec2* b) { return a && b ? dist(*a, *b) : 0.0; }
+};
+
+// One 2-opt sweep: every reversal of positions i..j that shortens the order, applied at once.
+bool two_opt_sweep(const OrderGeometry& g, std::vector<int>& order, const std::function<bool()>& stopped) {
+  const int n = static_cast<int>(order.size());
+  bool improved = false;
+  for (int i = 0; i < n - 1 && !stopped(); ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const Vec2 *p = g.at(order, i - 1), *a = g.at(order, i), *b = g.at(order, j), *q = g.at(order, j + 1);
+      const double delta = g.d(p, b) + g.d(a, q) - g.d(p, a) - g.d(b, q);
+      if (delta < -kEps) {
+        std::reverse(order.begin() + i, order.begin() + j + 1);
+        improved = true;
+      }
+    }
+  return improved;
+}
+
+// The Or-opt move of positions i..i+L-1: to the gap (and direction) that shortens the order
+// most, if any does. Returns whether it moved.
+bool or_opt_move(const OrderGeometry& g, std::vector<int>& order, int i, int L) {
+  const int n = static_cast<int>(order.size());
+  const Vec2 *p = g.at(order, i - 1), *a = g.at(order, i), *b = g.at(order, i + L - 1), *q = g.at(order, i + L);
+  const double gain = g.d(p, a) + g.d(b, q) - g.d(p, q);
+  if (gain <= kEps) return false;
+  std::vector<int> seg(order.begin() + i, order.begin() + i + L), rest;
+  rest.reserve(n - L);
+  rest.insert(rest.end(), order.begin(), order.begin() + i);
+  rest.insert(rest.end(), order.begin() + i + L, order.end());
+  double best = gain - kEps;
+  int best_gap = -1;
+  bool best_rev = false;
+  for (int gap = 0; gap <= static_cast<int>(rest.size()); ++gap) {
+    if (gap == i) continue;  // its own place
+    const Vec2 *u = g.at(rest, gap - 1), *v = g.at(rest, gap);
+    for (int rev = 0; rev < 2; ++rev) {
+      const Vec2 *x = rev ? b : a, *y = rev ? a : b;
+      const double c = g.d(u, x) + g.d(y, v) - g.d(u, v);
+      if (c < best) {
+        best = c;
+        best_gap = gap;
+        best_rev = rev;
+      }
+    }
+  }
+  if (best_gap < 0) return false;
+  if (best_rev) std::reverse(seg.begin(), seg.end());
+  rest.insert(rest.begin() + best_gap, seg.begin(), seg.end());
+  order = std::move(rest);
+  return true;
+}
+
+}  // namespace
+
 bool improve_order(Vec2 start, const std::vector<Vec2>& pts, std::vector<int>& order, bool closed,
                    const std::function<bool()>& stop) {
   const int n = static_cast<int>(order.size());
   if (n < 2) return false;
-  constexpr double eps = 1e-10;
-  // Position -1 is the start; position n is the start (closed) or nothing (open).
-  auto at = [&](const std::vector<int>& o, int pos) -> const Vec2* {
-    if (pos < 0) return &start;
-    if (pos >= static_cast<int>(o.size())) return closed ? &start : nullptr;
-    return &pts[o[pos]];
-  };
-  auto d = [](const Vec2* a, const Vec2* b) { return a && b ? dist(*a, *b) : 0.0; };
+  const OrderGeometry g{start, pts, closed};
+  const std::function<bool()> stopped = [&] { return stop && stop(); };
   bool changed = false;
-  auto stopped = [&] { return stop && stop(); };
   for (int pass = 0; pass < 1000 && !stopped(); ++pass) {
-    bool improved = false;
-    // 2-opt: reverse positions i..j.
-    for (int i = 0; i < n - 1 && !stopped(); ++i)
-      for (int j = i + 1; j < n; ++j) {
-        const Vec2 *p = at(order, i - 1), *a = at(order, i), *b = at(order, j), *q = at(order, j + 1);
-        const double delta = d(p, b) + d(a, q) - d(p, a) - d(b, q);
-        if (delta < -eps) {
-          std::reverse(order.begin() + i, order.begin() + j + 1);
-          improved = true;
-        }
-      }
+    bool improved = two_opt_sweep(g, order, stopped);
     // Or-opt: move positions i..i+L-1 elsewhere, possibly reversed.
     for (int L = 1; L <= 3 && L < n; ++L)
-      for (int i = 0; i + L <= n && !stopped(); ++i) {
-        const Vec2 *p = at(order, i - 1), *a = at(order, i), *b = at(order, i + L - 1), *q = at(order, i + L);
-        const double gain = d(p, a) + d(b, q) - d(p, q);
-        if (gain <= eps) continue;
-        std::vector<int> seg(order.begin() + i, order.begin() + i + L), rest;
-        rest.reserve(n - L);
-        rest.insert(rest.end(), order.begin(), order.begin() + i);
-        rest.insert(rest.end(), order.begin() + i + L, order.end());
-        double best = gain - eps;
-        int best_gap = -1;
-        bool best_rev = false;
-        for (int g = 0; g <= static_cast<int>(rest.size()); ++g) {
-          if (g == i) continue;  // its own place
-          const Vec2 *u = at(rest, g - 1), *v = at(rest, g);
-          for (int rev = 0; rev < 2; ++rev) {
-            const Vec2 *x = rev ? b : a, *y = rev ? a : b;
-            const double c = d(u, x) + d(y, v) - d(u, v);
-            if (c < best) {
-              best = c;
-              best_gap = g;
-              best_rev = rev;
-            }
-          }
-        }
-        if (best_gap >= 0) {
-          if (best_rev) std::reverse(seg.begin(), seg.end());
-          rest.insert(rest.begin() + best_gap, seg.begin(), seg.end());
-          order = std::move(rest);
-          improved = true;
-        }
-      }
+      for (int i = 0; i + L <= n && !stopped(); ++i) improved = or_opt_move(g, order, i, L) || improved;
     if (!improved) break;
     changed = true;
   }

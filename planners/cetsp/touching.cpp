@@ -61,74 +61,100 @@ void primal_dual(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>&
   if (dual) *dual = y;
 }
 
-// Coordinate descent over the active disks (symmetric Gauss-Seidel sweeps).
+// The best point of D_k and D_l together (the joint move of two coincident consecutive
+// touching points) for the neighbours a and b (b unused at an open end), starting from
+// `current`. If the best point of one disk lies in the other it is optimal over the lens;
+// otherwise both constraints are active at the optimum (a single active one would make it
+// that disk's optimum), i.e. it is a lens vertex.
+Vec2 best_in_lens(Vec2 a, Vec2 b, bool open_end, const Disk& dk, const Disk& dl, Vec2 current) {
+  auto cost = [&](Vec2 p) { return dist(a, p) + (open_end ? 0.0 : dist(p, b)); };
+  auto inside = [&](Vec2 p, const Disk& d) { return dist2(p, d.c) <= d.r * d.r * (1 + 1e-12); };
+  auto best_in = [&](const Disk& d) { return open_end ? project_to_disk(a, d) : two_neighbour_step(a, b, d); };
+  Vec2 best = current;
+  double bc = cost(best);
+  auto offer = [&](Vec2 p) {
+    const double c = cost(p);
+    if (c < bc) {
+      bc = c;
+      best = p;
+    }
+  };
+  const Vec2 qk = best_in(dk), ql = best_in(dl);
+  if (inside(qk, dl)) offer(qk);
+  if (inside(ql, dk)) offer(ql);
+  const double d = dist(dk.c, dl.c);
+  if (d > 0 && d < dk.r + dl.r && d > std::abs(dk.r - dl.r)) {  // the two circles cross: the lens vertices
+    const double x = (dk.r * dk.r - dl.r * dl.r + d * d) / (2 * d);
+    const double h = std::sqrt(std::max(0.0, dk.r * dk.r - x * x));
+    const Vec2 e = (1.0 / d) * (dl.c - dk.c), base = dk.c + x * e, perp{-e.y, e.x};
+    offer(base + h * perp);
+    offer(base - h * perp);
+  }
+  return best;
+}
+
+/// The active touching points as coordinate descent sees them: active point j of the
+/// polyline start -> pts[act[0]] -> ... (-> start) between its two neighbours.
+class ActiveChain {
+ public:
+  ActiveChain(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>& act, std::vector<Vec2>& pts,
+              bool closed)
+      : s_(s), disks_(disks), act_(act), pts_(pts), closed_(closed), m_(static_cast<int>(act.size())) {}
+
+  int size() const { return m_; }
+
+  // The exact best point of disk j for its two neighbours (open path: the last one has one).
+  void update(int j) {
+    const int k = act_[j];
+    pts_[k] = last_of_open_path(j) ? project_to_disk(before(j), disks_[k])
+                                   : two_neighbour_step(before(j), after(j), disks_[k]);
+  }
+
+  // Points j and j + 1 where they coincide (a stall of single-point steps in a lens) move
+  // together to the best point of the lens.
+  void joint(int j) {
+    const int k = act_[j], l = act_[j + 1];
+    if (dist2(pts_[k], pts_[l]) > 1e-18 * (1 + dist2(pts_[k], s_))) return;
+    pts_[k] = pts_[l] = best_in_lens(before(j), after(j + 1), last_of_open_path(j + 1), disks_[k], disks_[l], pts_[k]);
+  }
+
+  double length() const {
+    double len = 0;
+    Vec2 prev = s_;
+    for (int k : act_) {
+      len += dist(prev, pts_[k]);
+      prev = pts_[k];
+    }
+    if (closed_) len += dist(prev, s_);
+    return len;
+  }
+
+ private:
+  Vec2 before(int j) const { return j > 0 ? pts_[act_[j - 1]] : s_; }
+  Vec2 after(int j) const { return j + 1 < m_ ? pts_[act_[j + 1]] : s_; }
+  bool last_of_open_path(int j) const { return j == m_ - 1 && !closed_; }
+
+  Vec2 s_;
+  const std::vector<Disk>& disks_;
+  const std::vector<int>& act_;
+  std::vector<Vec2>& pts_;
+  bool closed_;
+  int m_;
+};
+
+// Coordinate descent over the active disks: symmetric Gauss-Seidel sweeps with the joint
+// lens move between them, until a sweep gains less than rel_tol of the length.
 void descend(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>& act, std::vector<Vec2>& pts,
              bool closed, const TouchingOptions& opt) {
-  const int m = static_cast<int>(act.size());
+  ActiveChain chain(s, disks, act, pts, closed);
+  const int m = chain.size();
   if (m == 0) return;
-  auto update = [&](int j) {
-    const int k = act[j];
-    const Vec2 a = j > 0 ? pts[act[j - 1]] : s;
-    if (j == m - 1 && !closed) {
-      pts[k] = project_to_disk(a, disks[k]);  // open path: the last leg only has one neighbour
-    } else {
-      const Vec2 b = j + 1 < m ? pts[act[j + 1]] : s;
-      pts[k] = two_neighbour_step(a, b, disks[k]);
-    }
-  };
-  auto length = [&] {
-    double len = 0;
-    Vec2 prev = s;
-    for (int k : act) {
-      len += dist(prev, pts[k]);
-      prev = pts[k];
-    }
-    if (closed) len += dist(prev, s);
-    return len;
-  };
-  // Joint move of two coincident consecutive points (a stall of single-point steps in
-  // a lens): the best point of D_k and D_l together. If the best point of one disk lies
-  // in the other it is optimal over the lens; otherwise both constraints are active at
-  // the optimum (a single active one would make it that disk's optimum), i.e. it is a
-  // lens vertex.
-  auto joint = [&](int j) {
-    const int k = act[j], l = act[j + 1];
-    if (dist2(pts[k], pts[l]) > 1e-18 * (1 + dist2(pts[k], s))) return;
-    const Vec2 a = j > 0 ? pts[act[j - 1]] : s;
-    const bool open_end = j + 2 == m && !closed;
-    const Vec2 b = j + 2 < m ? pts[act[j + 2]] : s;
-    auto cost = [&](Vec2 p) { return dist(a, p) + (open_end ? 0.0 : dist(p, b)); };
-    auto inside = [&](Vec2 p, const Disk& d) { return dist2(p, d.c) <= d.r * d.r * (1 + 1e-12); };
-    auto best_in = [&](const Disk& d) { return open_end ? project_to_disk(a, d) : two_neighbour_step(a, b, d); };
-    const Disk &dk = disks[k], &dl = disks[l];
-    Vec2 best = pts[k];
-    double bc = cost(best);
-    auto offer = [&](Vec2 p) {
-      const double c = cost(p);
-      if (c < bc) {
-        bc = c;
-        best = p;
-      }
-    };
-    const Vec2 qk = best_in(dk), ql = best_in(dl);
-    if (inside(qk, dl)) offer(qk);
-    if (inside(ql, dk)) offer(ql);
-    const double d = dist(dk.c, dl.c);
-    if (d > 0 && d < dk.r + dl.r && d > std::abs(dk.r - dl.r)) {
-      const double x = (dk.r * dk.r - dl.r * dl.r + d * d) / (2 * d);
-      const double h = std::sqrt(std::max(0.0, dk.r * dk.r - x * x));
-      const Vec2 e = (1.0 / d) * (dl.c - dk.c), base = dk.c + x * e, perp{-e.y, e.x};
-      offer(base + h * perp);
-      offer(base - h * perp);
-    }
-    pts[k] = pts[l] = best;
-  };
-  double prev_len = length();
+  double prev_len = chain.length();
   for (int sweep = 0; sweep < opt.max_sweeps; ++sweep) {
-    for (int j = 0; j < m; ++j) update(j);
-    for (int j = 0; j + 1 < m; ++j) joint(j);
-    for (int j = m - 1; j >= 0; --j) update(j);
-    const double len = length();
+    for (int j = 0; j < m; ++j) chain.update(j);
+    for (int j = 0; j + 1 < m; ++j) chain.joint(j);
+    for (int j = m - 1; j >= 0; --j) chain.update(j);
+    const double len = chain.length();
     if (prev_len - len <= opt.rel_tol * std::max(len, 1e-300)) break;
     prev_len = len;
   }

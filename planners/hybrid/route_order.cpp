@@ -43,20 +43,15 @@ Path touching_path(const Scenario& s, const std::vector<int>& order, double marg
   return path;
 }
 
-RouteOrderPlanner::RouteOrderPlanner(std::string base) : base_(std::move(base)) {}
-
-std::vector<ParamSpec> RouteOrderPlanner::declared_params() const {
-  auto p = make_planner(base_)->declared_params();
-  p.push_back({"route_margin", 1e-6, 0.0, 0.1, {},
-               "relative shrink of each service disk for the touching points (rounding slack)"});
-  return p;
+RouteOrderPlanner::RouteOrderPlanner(std::string base) : base_(std::move(base)) {
+  declare_params_of(*make_planner(base_), base_params_);
+  declare_param("route_margin", route_margin_, {0.0, 0.1},
+                "relative shrink of each service disk for the touching points (rounding slack)");
 }
 
 PlanOutput RouteOrderPlanner::solve(const Scenario& s, std::uint64_t seed, const TerminationCondition& stop) {
   auto base = make_planner(base_);
-  nlohmann::json base_params = params();
-  base_params.erase("route_margin");
-  base->set_params(base_params);
+  base->set_params(base_params_);
   PlanOutput b = base->solve(s, seed, stop);  // same seed: the same order as the base planner's run
   PlanOutput out;
   out.info["base"] = base_;
@@ -69,7 +64,7 @@ PlanOutput RouteOrderPlanner::solve(const Scenario& s, std::uint64_t seed, const
   int appended = 0;
   const std::vector<int> order = completed_served_order(s, b.path, &appended);
   double len = 0.0;
-  out.path = touching_path(s, order, param<double>("route_margin"), &len);
+  out.path = touching_path(s, order, route_margin_, &len);
   out.status = appended == 0 ? b.status : PlanStatus::approximate;
   out.info["base_path_length_m"] = path_length(b.path);
   out.info["order"] = order;

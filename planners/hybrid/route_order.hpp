@@ -25,11 +25,12 @@ Path touching_path(const Scenario& s, const std::vector<int>& order, double marg
 class RouteOrderPlanner final : public Planner {
  public:
   explicit RouteOrderPlanner(std::string base);
-  std::vector<ParamSpec> declared_params() const override;
   PlanOutput solve(const Scenario& s, std::uint64_t seed, const TerminationCondition& stop) override;
 
  private:
   std::string base_;
+  nlohmann::json base_params_;  // the base planner's parameters in force
+  double route_margin_ = 1e-6;
 };
 
 }  // namespace uavvlc::hybrid

@@ -121,30 +121,53 @@ LegRouter::LegRouter(const Scenario& s, const LegRouterOptions& o)
   init_ompl_once();
 }
 
-LegResult LegRouter::route(Vec2 from, Vec2 gu, std::uint64_t leg_seed, const TerminationCondition& stop) const {
-  LegResult out;
-  if (in_goal(from, gu)) return out;
-  const double D = area_m_, r = goal_radius_;
+namespace {
 
+// The leg's space: the area [0, D]^2, every state valid (the boundary rule is the only
+// constraint), sampled by GoalBiasedSampler towards the goal disk B(gu, r).
+ob::SpaceInformationPtr leg_space(double D, Vec2 gu, double r, double bias, std::uint64_t sampler_seed) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   space->setBounds(0.0, D);
-  const double bias = o_.goal_bias;
-  const std::uint64_t sampler_seed = mix_seed(leg_seed, 1), goal_seed = mix_seed(leg_seed, 2);
   space->setStateSamplerAllocator([=](const ob::StateSpace* sp) -> ob::StateSamplerPtr {
     return std::make_shared<GoalBiasedSampler>(sp, gu, r, D, bias, sampler_seed);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   const ob::StateSpace* raw_space = space.get();
-  // Free space: the whole area is valid (the boundary rule is the only constraint).
   si->setStateValidityChecker([raw_space](const ob::State* st) { return raw_space->satisfiesBounds(st); });
   si->setup();
+  return si;
+}
 
+// The leg's waypoints (goal disk B(gu, r)) from the planner's states: without the first (it is `from`) and any
+// repeated point. Fallback (budget exhausted, or a simplifier end moved out): straight to
+// the nearest point of the goal disk; that segment stays in the (convex) area.
+void finish_leg(Vec2 from, Vec2 gu, double r, const Path& states, LegResult& out) {
+  Vec2 last = from;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    if (k == 0 || states[k] == last) continue;
+    out.waypoints.push_back(states[k]);
+    last = states[k];
+  }
+  if (!(dist(last, gu) <= r)) {  // LegRouter::in_goal
+    out.reached = false;
+    const double d = dist(last, gu);
+    out.waypoints.push_back(gu + (r / d) * (last - gu));
+  }
+}
+
+}  // namespace
+
+LegResult LegRouter::route(Vec2 from, Vec2 gu, std::uint64_t leg_seed, const TerminationCondition& stop) const {
+  LegResult out;
+  if (in_goal(from, gu)) return out;
+  const double D = area_m_, r = goal_radius_;
+  const auto si = leg_space(D, gu, r, o_.goal_bias, mix_seed(leg_seed, 1));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<ob::RealVectorStateSpace> start(space);
+  ob::ScopedState<ob::RealVectorStateSpace> start(si->getStateSpace());
   start[0] = from.x;
   start[1] = from.y;
   pdef->addStartState(start);
-  auto goal = std::make_shared<DiskGoal>(si, gu, r, D, goal_seed);
+  auto goal = std::make_shared<DiskGoal>(si, gu, r, D, mix_seed(leg_seed, 2));
   pdef->setGoal(goal);
 
   og::RRT rrt(si);
@@ -177,20 +200,7 @@ LegResult LegRouter::route(Vec2 from, Vec2 gu, std::uint64_t leg_seed, const Ter
     }
     for (std::size_t k = 0; k < path.getStateCount(); ++k) states.push_back(get_xy(path.getState(k)));
   }
-  // Drop the leg's first state (it is `from`) and any repeated point.
-  Vec2 last = from;
-  for (std::size_t k = 0; k < states.size(); ++k) {
-    if (k == 0 || states[k] == last) continue;
-    out.waypoints.push_back(states[k]);
-    last = states[k];
-  }
-  if (!in_goal(last, gu)) {
-    // Fallback (budget exhausted, or a simplifier end moved out): straight to the
-    // nearest point of the goal disk; that segment stays in the (convex) area.
-    out.reached = false;
-    const double d = dist(last, gu);
-    out.waypoints.push_back(gu + (r / d) * (last - gu));
-  }
+  finish_leg(from, gu, r, states, out);
   return out;
 }
 

@@ -18,68 +18,87 @@ OrderThenRoutePlanner::OrderThenRoutePlanner(bool simplify) {
   declare_param("simplify", route_.simplify, "shorten each leg with OMPL's PathSimplifier::simplifyMax (the paper does not say; the -raw variants: off)");
 }
 
+namespace {
+
+LegRouterOptions leg_options(const RouteOptions& route, const Scenario& sc) {
+  LegRouterOptions o;
+  o.range_m = route.range_factor * sc.d_max_m;
+  o.goal_bias = route.goal_bias;
+  o.max_iterations = route.rrt_max_iterations;
+  o.disk_margin_m = route.disk_margin_m;
+  o.simplify = route.simplify;
+  return o;
+}
+
+// The legs flown so far: leg k targets GU targets[k] and ends at waypoint leg_ends[k].
+struct Legs {
+  int count = 0, fallback = 0, given_up = 0;
+  long iterations = 0;
+  bool interrupted = false;
+  std::vector<int> targets, leg_ends;
+};
+
+// One RRT leg after another to the GU the policy picks, until the replay serves every GU.
+Legs fly_legs(const Scenario& sc, std::uint64_t seed, const LegRouter& router, const VisitPolicy& next_target,
+              const TerminationCondition& stop, Path& path) {
+  const int I = sc.gu_count();
+  std::vector<char> open(I, 1);  // not served (per the replay) and not given up
+  int open_count = I;
+  auto refresh = [&] {
+    const ReplayResult r = replay(sc, path);
+    for (int i = 0; i < I; ++i)
+      if (open[i] && r.served_slot[i] >= 0) open[i] = 0, --open_count;
+  };
+  refresh();  // slot 0 may serve GUs at the start already
+  Legs legs;
+  while (open_count > 0) {
+    if (stop()) {
+      legs.interrupted = true;
+      break;
+    }
+    const int t = next_target(path.back(), open);
+    const LegResult leg =
+        router.route(path.back(), sc.gus[t], mix_seed(seed, static_cast<std::uint64_t>(legs.count), 0x1E6), stop);
+    path.insert(path.end(), leg.waypoints.begin(), leg.waypoints.end());
+    legs.iterations += leg.iterations;
+    legs.fallback += leg.reached ? 0 : 1;
+    legs.interrupted = legs.interrupted || leg.interrupted;
+    legs.targets.push_back(t);
+    legs.leg_ends.push_back(static_cast<int>(path.size()) - 1);
+    ++legs.count;
+    refresh();
+    if (open[t]) {  // should not happen: the leg ends inside t's service disk
+      open[t] = 0;
+      --open_count;
+      ++legs.given_up;
+    }
+  }
+  return legs;
+}
+
+}  // namespace
+
 PlanOutput OrderThenRoutePlanner::solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) {
   PlanOutput out;
-  LegRouterOptions o;
-  o.range_m = route_.range_factor * sc.d_max_m;
-  o.goal_bias = route_.goal_bias;
-  o.max_iterations = route_.rrt_max_iterations;
-  o.disk_margin_m = route_.disk_margin_m;
-  o.simplify = route_.simplify;
+  const LegRouterOptions o = leg_options(route_, sc);
   if (!(sc.service_radius_m > o.disk_margin_m)) {
     out.info["reason"] = "service radius not above disk_margin_m: empty goal disk";
     return out;
   }
   const LegRouter router(sc, o);
   const VisitPolicy next_target = make_policy(sc, seed, out.info);
-
-  const int I = sc.gu_count();
   out.path = {sc.start};
-  std::vector<char> open(I, 1);  // not served (per the replay) and not given up
-  int open_count = I;
-  auto refresh = [&] {
-    const ReplayResult r = replay(sc, out.path);
-    for (int i = 0; i < I; ++i)
-      if (open[i] && r.served_slot[i] >= 0) open[i] = 0, --open_count;
-  };
-  refresh();  // slot 0 may serve GUs at the start already
-
-  int legs = 0, fallback_legs = 0, given_up = 0;
-  long iterations = 0;
-  bool interrupted = false;
-  std::vector<int> targets, leg_ends;  // leg k targets GU targets[k] and ends at waypoint leg_ends[k]
-  while (open_count > 0) {
-    if (stop()) {
-      interrupted = true;
-      break;
-    }
-    const int t = next_target(out.path.back(), open);
-    const LegResult leg = router.route(out.path.back(), sc.gus[t], mix_seed(seed, static_cast<std::uint64_t>(legs), 0x1E6),
-                                       stop);
-    out.path.insert(out.path.end(), leg.waypoints.begin(), leg.waypoints.end());
-    iterations += leg.iterations;
-    fallback_legs += leg.reached ? 0 : 1;
-    interrupted = interrupted || leg.interrupted;
-    targets.push_back(t);
-    leg_ends.push_back(static_cast<int>(out.path.size()) - 1);
-    ++legs;
-    refresh();
-    if (open[t]) {  // should not happen: the leg ends inside t's service disk
-      open[t] = 0;
-      --open_count;
-      ++given_up;
-    }
-  }
-  out.status = interrupted ? PlanStatus::timeout
-               : given_up  ? PlanStatus::failed
-               : fallback_legs ? PlanStatus::approximate
-                               : PlanStatus::exact;
-  out.info["legs"] = legs;
-  out.info["targets"] = targets;
-  out.info["leg_ends"] = leg_ends;
-  out.info["rrt_iterations"] = iterations;
-  out.info["fallback_legs"] = fallback_legs;
-  out.info["unserved_targets"] = given_up;
+  const Legs legs = fly_legs(sc, seed, router, next_target, stop, out.path);
+  out.status = legs.interrupted ? PlanStatus::timeout
+               : legs.given_up  ? PlanStatus::failed
+               : legs.fallback  ? PlanStatus::approximate
+                                : PlanStatus::exact;
+  out.info["legs"] = legs.count;
+  out.info["targets"] = legs.targets;
+  out.info["leg_ends"] = legs.leg_ends;
+  out.info["rrt_iterations"] = legs.iterations;
+  out.info["fallback_legs"] = legs.fallback;
+  out.info["unserved_targets"] = legs.given_up;
   out.info["goal_radius_m"] = router.goal_radius_m();
   out.info["rrt_range_m"] = o.range_m;
   return out;

@@ -214,12 +214,11 @@ class Td3Planner final : public Planner {
   explicit Td3Planner(const Variant& v) : o_(defaults_of(v)) { declare_all(); }
 
   PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override;
+  EnvOptions environment() const;
 
  private:
   void declare_all();
   Td3Hyper hyper() const;
-  PheromoneReward reward() const;
-  Encoding encoding() const { return {o_.nearest_k, o_.action == ActionForm::vector}; }
   double episode_sigma(int ep) const;
   EpisodeStats train_episode(const Scenario& sc, PheromoneEnv& env, Td3Agent& agent, Rng& explore, int ep,
                              long long& transitions) const;
@@ -298,10 +297,14 @@ Td3Hyper Td3Planner::hyper() const {
   return h;
 }
 
-PheromoneReward Td3Planner::reward() const {
-  PheromoneReward r = o_.reward;
-  r.difference = o_.reward_form == RewardForm::difference;
-  return r;
+// The parameters of the environment (td3::env_options): the one mapping to PheromoneEnv's options.
+EnvOptions Td3Planner::environment() const {
+  EnvOptions e;
+  e.reward = o_.reward;
+  e.reward.difference = o_.reward_form == RewardForm::difference;
+  e.encoding = {o_.nearest_k, o_.action == ActionForm::vector};
+  e.step_cap = o_.step_cap;
+  return e;
 }
 
 // Exploration std of episode `ep`: max(expl_floor, expl_noise * expl_decay^k) (sigma of Algorithm 1).
@@ -356,7 +359,8 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
 PlanOutput Td3Planner::solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const Td3Hyper h = hyper();
-  PheromoneEnv env(sc, reward(), o_.step_cap, encoding()), eval_env(sc, reward(), o_.step_cap, encoding());
+  const EnvOptions e = environment();
+  PheromoneEnv env(sc, e.reward, e.step_cap, e.encoding), eval_env(sc, e.reward, e.step_cap, e.encoding);
   Td3Agent agent(env.state_dim(), env.action_dim(), h, mix_seed(seed, 0xA6E));
   Rng explore(mix_seed(seed, 0xE8));
   LearningCurve curve;
@@ -447,6 +451,12 @@ std::vector<std::string> td3_planner_names() {
   std::vector<std::string> out;
   for (const auto& v : kVariants) out.emplace_back(v.name);
   return out;
+}
+
+td3::EnvOptions td3::env_options(const Planner& planner) {
+  const auto* t = dynamic_cast<const Td3Planner*>(&planner);
+  if (!t) throw InputError("planner " + planner.name() + ": not a td3 planner (its environment is a td3 planner's)");
+  return t->environment();
 }
 
 }  // namespace uavvlc

@@ -16,8 +16,8 @@
 #include "env/params.hpp"
 #include "env/scenario.hpp"
 #include "planners/registry.hpp"
-#include "planners/td3/env_options.hpp"
 #include "planners/td3/pheromone_env.hpp"
+#include "planners/td3/td3_planner.hpp"
 
 namespace py = pybind11;
 using namespace uavvlc;
@@ -159,14 +159,11 @@ py::array_t<bool> gu_mask(const Mission& m, F f) {
 }
 
 // The environment of a td3 planner's parameters (planners.<name>.*), resolved and validated
-// by the planner itself, mapped by the planner's own env_options.
+// by the planner itself, mapped by the planner's own td3::env_options.
 std::pair<td3::EnvOptions, json> td3_options(const std::string& planner, const py::object& overrides) {
   auto p = make_planner(planner);
   p->set_params(overrides.is_none() ? json::object() : from_py(overrides));
-  const json v = p->params();
-  for (const char* k : {"kappa_cov", "rho", "reward_form", "nearest_k", "action", "step_cap"})
-    if (!v.contains(k)) throw InputError("planner " + planner + ": not a td3 planner (no parameter " + k + ")");
-  return {td3::env_options(v), v};
+  return {td3::env_options(*p), p->params()};
 }
 
 // PheromoneEnv plus the buffers its API wants (VecF in, VecF out).

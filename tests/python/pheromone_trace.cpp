@@ -1,5 +1,5 @@
 // pheromone_trace: the C++ side of the Python binding's bit-identity test. Flies a td3
-// planner's PheromoneEnv (planners/td3/env_options.hpp) over the scenario bench_all builds
+// planner's PheromoneEnv (td3::env_options, planners/td3/td3_planner.hpp) over the scenario bench_all builds
 // for (seed, I, h*) and prints every observation and reward as exact hexadecimal floats.
 //   pheromone_trace PLANNER GU_COUNT SEED OVERRIDES_JSON START_X START_Y < actions
 // Actions are lines "a0 a1" (any strtof format); START_X = nan keeps the scenario's start.
@@ -14,7 +14,7 @@
 #include "env/params.hpp"
 #include "env/scenario.hpp"
 #include "planners/registry.hpp"
-#include "planners/td3/env_options.hpp"
+#include "planners/td3/td3_planner.hpp"
 
 using namespace uavvlc;
 
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   }
   auto planner = make_planner(argv[1]);
   planner->set_params(nlohmann::json::parse(argv[4]));
-  const td3::EnvOptions o = td3::env_options(planner->params());
+  const td3::EnvOptions o = td3::env_options(*planner);
   const Channel ch(preset("paper-calibrated"));
   const Scenario sc = make_scenario(ch, std::atoi(argv[2]), ch.optimal_altitude(), std::strtoull(argv[3], nullptr, 10));
   td3::PheromoneEnv env(sc, o.reward, o.step_cap, o.encoding);
