@@ -1,14 +1,22 @@
 #pragma once
 // Runs the bench_all binary for end-to-end tests: exit code and combined output.
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
+
+extern char** environ;
 
 namespace uavvlc::testing {
 
@@ -27,6 +35,27 @@ inline CliResult run_bench_all(const std::string& args) {
   const int st = pclose(p);
   r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
+}
+
+// `/bin/sh -c "exec bench_all ARGS"` (ARGS may hold redirections; exec: the shell becomes
+// bench_all, so the signal goes to bench_all itself), sent `sig` once ready() holds (or after
+// 10 s). Returns the exit code, -signal if killed.
+inline int run_bench_all_and_signal(const std::string& args, int sig, const std::function<bool()>& ready) {
+  const std::string sh = "exec " + std::string(UAVVLC_BENCH_ALL) + " " + args;
+  const char* argv[] = {"/bin/sh", "-c", sh.c_str(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return -1000;
+  for (int i = 0; i < 2000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, sig);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? -WTERMSIG(st) : -1000;
+}
+
+// The whole file as bytes ("" if it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
 // A fresh empty folder under the system temp dir, per test.

@@ -37,25 +37,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
-// bench_all ARGS > log; `sig` once ready() holds (or after 10 s); returns the exit code
-// (-signal if killed).
-int run_and_signal(const std::string& args, const fs::path& log, int sig, const std::function<bool()>& ready) {
-  const std::string sh = "exec " + std::string(UAVVLC_BENCH_ALL) + " " + args + " > " + log.string() + " 2>&1";
-  const char* argv[] = {"/bin/sh", "-c", sh.c_str(), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return -1000;
-  for (int i = 0; i < 2000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(pid, sig);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? -WTERMSIG(st) : -1000;
-}
-
 nlohmann::json run_with_distance(double d) {
   return {{"planner", "p"}, {"gu_count", 10}, {"altitude_m", 13.0}, {"seed", 1}, {"served_all", true},
           {"distance_m", d}, {"plan_time_s", 0.0}, {"gap", nullptr}};
@@ -156,7 +137,8 @@ TEST(BenchAll, CtrlCInInstanceModeExits130AndDropsTheCutRun) {
                            "/tests/data/cetsp_random12.txt --planners scan,td3 --seeds 1 --td3-episodes 1000000 "
                            "--set lower_bound=false --out " + out.string();
   // SIGINT once td3 (after scan's finished run) is training.
-  const int code = run_and_signal(args, log, SIGINT, [&] { return slurp(log).find("[instance] scan") != std::string::npos; });
+  const int code = run_bench_all_and_signal(args + " > " + log.string() + " 2>&1", SIGINT,
+                                            [&] { return slurp(log).find("[instance] scan") != std::string::npos; });
   ASSERT_EQ(code, kExitInterrupted) << slurp(log);
   const auto doc = read_json(out);
   EXPECT_EQ(doc["complete"], false);

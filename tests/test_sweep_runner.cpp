@@ -27,11 +27,6 @@ namespace {
 // Orchestration tests: the lower bound (0.3 s a scenario) is switched off to keep them fast.
 const std::string kSweep = "--planners scan --gu-counts 10,13 --altitudes 12,opt --seeds 3 --quiet --set lower_bound=false";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
 bool on_path(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0; }
 
 }  // namespace
@@ -135,21 +130,10 @@ TEST(SweepRunner, TwoShardsThroughGnuParallel) {
   fs::remove_all(dir);
 }
 
-// Starts bench_all, waits until `ready` holds (or ~10 s), sends it `sig`, returns its exit
-// code (-signal when killed by it).
+// bench_all ARGS --out OUT > LOG, sent `sig` once `ready` holds (cli_util.hpp).
 static int run_and_signal(const std::string& args, const fs::path& out, const fs::path& log, int sig,
                           const std::function<bool()>& ready) {
-  // exec: the shell becomes bench_all, so the signal goes to bench_all itself.
-  const std::string sh = "exec " + std::string(UAVVLC_BENCH_ALL) + " " + args + " --out " + out.string() + " > " +
-                         log.string() + " 2>&1";
-  const char* argv[] = {"/bin/sh", "-c", sh.c_str(), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return -1000;
-  for (int i = 0; i < 2000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(pid, sig);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? -WTERMSIG(st) : -1000;
+  return run_bench_all_and_signal(args + " --out " + out.string() + " > " + log.string() + " 2>&1", sig, ready);
 }
 
 static int run_and_interrupt(const std::string& args, const fs::path& out, const fs::path& log) {

@@ -214,11 +214,12 @@ class Td3Planner final : public Planner {
   explicit Td3Planner(const Variant& v) : o_(defaults_of(v)) { declare_all(); }
 
   PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override;
-  EnvOptions environment() const;
 
  private:
   void declare_all();
   Td3Hyper hyper() const;
+  friend EnvOptions td3::env_options(const Planner& planner);
+  EnvOptions environment() const;
   double episode_sigma(int ep) const;
   EpisodeStats train_episode(const Scenario& sc, PheromoneEnv& env, Td3Agent& agent, Rng& explore, int ep,
                              long long& transitions) const;
