@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""Learning curves of td3 runs in bench_all documents, in blocks of episodes.
+
+    curves.py [--block N] [--step-cap S] DOC.json ...
+
+Per run: the greedy result of the selected snapshot, the convergence episode and steps (the
+planner's rule), the curve summary, then per block of N episodes (default 500): mean return,
+mean episode length (slots), share of episodes cut at the slot cap S (default 300, the planners' step_cap), mean critic loss, the share
+of greedy evaluations that served every GU and the best of their distances, and the cumulative
+environment steps (time slots) at the block's end.
+"""
+import json
+import statistics as st
+import sys
+
+
+STEP_CAP = 300  # the td3 planners' default step_cap; --step-cap N when a sweep changed it
+
+
+def blocks(info, size):
+    c = info["learning_curve"]
+    cap = STEP_CAP
+    n, steps = len(c["episode_return"]), 0
+    for b in range(0, n, size):
+        ret, length = c["episode_return"][b:b + size], c["episode_length"][b:b + size]
+        loss = c.get("critic_loss", [float("nan")] * n)[b:b + size]
+        steps += sum(length)
+        ev = [e for e in c["greedy_eval"] if b < e["episode"] <= b + size]
+        done = [e["distance_m"] for e in ev if e["complete"]]
+        yield (f"  ep {b + 1:5d}-{b + len(ret):5d}: return {st.mean(ret):7.3f}  length {st.mean(length):6.1f}  "
+               f"capped {sum(1 for x in length if x >= cap) / len(length):4.2f}  critic {st.mean(loss):9.4g}  "
+               f"greedy served-all {len(done) / max(1, len(ev)):4.2f}  best {min(done) if done else float('nan'):6.1f} m  "
+               f"steps {steps}")
+
+
+def main(argv):
+    global STEP_CAP
+    size = 500
+    while argv[:1] in (["--block"], ["--step-cap"]):
+        if argv[0] == "--block":
+            size = int(argv[1])
+        else:
+            STEP_CAP = int(argv[1])
+        argv = argv[2:]
+    for path in argv:
+        doc = json.load(open(path))
+        for r in doc["runs"]:
+            info = r.get("info", {})
+            if "learning_curve" not in info:
+                continue
+            print(f"== {path}: {r['planner']} I={r['gu_count']} seed={r['seed']} episodes={info['episodes_run']} "
+                  f"distance={r['distance_m']:.1f} m served_all={r['served_all']} selected_episode={info['selected_episode']} "
+                  f"train_time={info['train_time_s']:.0f} s")
+            cv = info["curve"]
+            print(f"  convergence: episode {info['convergence_episode']}, steps {info['convergence_steps']}; "
+                  f"peak MA {cv['peak_ma']:.3f} at episode {cv['peak_episode']}, final MA {cv['final_ma']:.3f}, "
+                  f"final_drop {cv['final_drop']:.2f}, last-quarter cv {cv['last_quarter_cv']:.3f}")
+            for line in blocks(info, size):
+                print(line)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
