@@ -25,20 +25,24 @@ inline Vec load(const float* p) {
   return v;
 }
 
-// sum + bias, then ReLU: the same operations, in the same order, on every path.
-inline float finish(float sum, int i, const Epilogue& e) {
+// sum + bias, then ReLU, then the mask (at offset `at` of C): the same operations, in
+// the same order, on every path.
+inline float finish(float sum, int i, std::ptrdiff_t at, const Epilogue& e) {
   if (e.bias) sum += e.bias[i];
   if (e.relu && !(sum > 0.0f)) sum = 0.0f;
+  if (e.mask && !(e.mask[at] > 0.0f)) sum = 0.0f;
   return sum;
 }
 
-inline void store(Vec x, int i, float* c, std::ptrdiff_t row_stride, const Epilogue& e) {
+inline void store(Vec x, int i, const Output& C, std::ptrdiff_t at, const Epilogue& e) {
   if (e.bias) x += load(e.bias + i);
   if (e.relu) x = x > 0.0f ? x : Vec{};
-  if (row_stride == 1) {
+  float* c = C.data + at;
+  if (C.row_stride == 1) {
+    if (e.mask) x = load(e.mask + at) > 0.0f ? x : Vec{};
     std::memcpy(c, &x, sizeof x);
   } else {
-    for (int l = 0; l < kWidth; ++l) c[l * row_stride] = x[l];
+    for (int l = 0; l < kWidth; ++l) c[l * C.row_stride] = e.mask && !(e.mask[at + l * C.row_stride] > 0.0f) ? 0.0f : x[l];
   }
 }
 
@@ -63,7 +67,7 @@ void tile(int k, const Operand& A, const Operand& B, const Output& C, int i0, in
   for (int c = 0; c < NC; ++c)
     for (int v = 0; v < MV; ++v) {
       const int i = i0 + v * kWidth;
-      store(acc[v][c], i, C.data + i * C.row_stride + (j0 + c) * C.col_stride, C.row_stride, e);
+      store(acc[v][c], i, C, i * C.row_stride + (j0 + c) * C.col_stride, e);
     }
 }
 
@@ -117,7 +121,8 @@ void by_dots(int m, int n, int k, const Operand& A, const Operand& B, const Outp
       float s = 0.0f;
       for (int l = 0; l < kWidth; ++l) s += acc[l];
       for (; p < k; ++p) s += a[p] * b[p];
-      C.data[i * C.row_stride + j * C.col_stride] = finish(s, i, e);
+      const std::ptrdiff_t at = i * C.row_stride + j * C.col_stride;
+      C.data[at] = finish(s, i, at, e);
     }
   }
 }
@@ -127,7 +132,8 @@ void scalar(int m, int n, int k, const Operand& A, const Operand& B, const Outpu
     for (int i = 0; i < m; ++i) {
       float s = 0.0f;
       for (int p = 0; p < k; ++p) s += A.data[i * A.row_stride + p * A.col_stride] * B.data[p * B.row_stride + j * B.col_stride];
-      C.data[i * C.row_stride + j * C.col_stride] = finish(s, i, e);
+      const std::ptrdiff_t at = i * C.row_stride + j * C.col_stride;
+      C.data[at] = finish(s, i, at, e);
     }
 }
 
@@ -137,13 +143,23 @@ void product(int m, int n, int k, Operand A, Operand B, Output C, Epilogue e) {
   if (m <= 0 || n <= 0) return;
   if (m >= kWidth && A.row_stride == 1)
     by_rows(m, n, k, A, B, C, e);
-  else if (n >= kWidth && B.col_stride == 1 && !e.bias && !e.relu)  // C^T = B^T A^T
+  else if (n >= kWidth && B.col_stride == 1 && !e.bias && !e.relu && !e.mask)  // C^T = B^T A^T
     by_rows(n, m, k, {B.data, B.col_stride, B.row_stride}, {A.data, A.col_stride, A.row_stride},
             {C.data, C.col_stride, C.row_stride}, e);
   else if (A.col_stride == 1 && B.row_stride == 1)
     by_dots(m, n, k, A, B, C, e);
   else
     scalar(m, n, k, A, B, C, e);
+}
+
+void transpose(int rows, int cols, const float* src, float* dst) {
+  constexpr int kBlock = 16;  // a 16 x 16 block: 16 source and 16 destination lines
+  for (int c0 = 0; c0 < cols; c0 += kBlock)
+    for (int r0 = 0; r0 < rows; r0 += kBlock) {
+      const int r1 = r0 + kBlock < rows ? r0 + kBlock : rows, c1 = c0 + kBlock < cols ? c0 + kBlock : cols;
+      for (int c = c0; c < c1; ++c)
+        for (int r = r0; r < r1; ++r) dst[static_cast<std::ptrdiff_t>(r) * cols + c] = src[static_cast<std::ptrdiff_t>(c) * rows + r];
+    }
 }
 
 int vector_width() { return kWidth; }

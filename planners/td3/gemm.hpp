@@ -24,13 +24,20 @@ struct Output {
 };
 
 // What is applied to each finished sum: C(i, j) = act(sum + bias[i]).
+// With `mask` (laid out like C), an element is zeroed where the mask is not positive:
+// ReLU's derivative applied to a product in the backward pass (mask = the layer's output).
 struct Epilogue {
   const float* bias = nullptr;  // m entries, or none
   bool relu = false;
+  const float* mask = nullptr;
 };
 
 // C = epilogue(A B) with A (m x k), B (k x n), C (m x n). C must not overlap A or B.
 void product(int m, int n, int k, Operand A, Operand B, Output C, Epilogue e = {});
+
+// dst = src^T for a rows x cols column-major src (leading dimension rows) into a
+// column-major dst (leading dimension cols), in cache-sized blocks.
+void transpose(int rows, int cols, const float* src, float* dst);
 
 // The vector width (floats) the kernels were compiled for: 16 with AVX-512, 8 with
 // AVX, 4 otherwise.

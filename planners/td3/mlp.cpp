@@ -1,5 +1,6 @@
 #include "planners/td3/mlp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -55,26 +56,32 @@ gemm::Operand transposed_view(const MatF& m) { return {m.data(), m.rows(), 1}; }
 gemm::Output out_view(MatF& m) { return {m.data(), 1, m.rows()}; }
 }  // namespace
 
+namespace {
+const MatF& input_of(const MlpWorkspace& ws) { return ws.input ? *ws.input : ws.act[0]; }
+}  // namespace
+
 const MatF& Mlp::forward(MlpWorkspace& ws) const {
   const int L = layers();
-  const int B = static_cast<int>(ws.act[0].cols());
+  const MatF& x0 = input_of(ws);
+  const int B = static_cast<int>(x0.cols());
   for (int k = 0; k < L; ++k) {
     MatF& z = ws.act[k + 1];
+    const MatF& x = k == 0 ? x0 : ws.act[k];
     const int out = sizes_[k + 1], in = sizes_[k];
     const gemm::Epilogue e{b_[k].data(), k + 1 < L};  // bias, then ReLU on hidden layers
     if (out >= gemm::vector_width()) {
-      gemm::product(out, B, in, view(W_[k]), view(ws.act[k]), out_view(z), e);
+      gemm::product(out, B, in, view(W_[k]), view(x), out_view(z), e);
     } else {
       // A narrow output layer: dot products of W's rows (W^T's columns) with the inputs.
-      ws.Wt[k].noalias() = W_[k].transpose();
-      gemm::product(out, B, in, transposed_view(ws.Wt[k]), view(ws.act[k]), out_view(z), e);
+      gemm::transpose(out, in, W_[k].data(), ws.Wt[k].data());
+      gemm::product(out, B, in, transposed_view(ws.Wt[k]), view(x), out_view(z), e);
     }
     if (k + 1 == L && out_ == OutputActivation::tanh) z = z.array().tanh().matrix();
   }
   return ws.act[L];
 }
 
-void Mlp::backward(MlpWorkspace& ws, const MatF& dout, ParamGrad params, InputGrad input) {
+void Mlp::backward(MlpWorkspace& ws, const MatF& dout, ParamGrad params, InputGrad input, int input_rows_from) {
   const int L = layers();
   const int B = static_cast<int>(dout.cols());
   MatF& gL = ws.grad[L];
@@ -84,17 +91,27 @@ void Mlp::backward(MlpWorkspace& ws, const MatF& dout, ParamGrad params, InputGr
     gL = dout;
   for (int k = L - 1; k >= 0; --k) {
     const MatF& g = ws.grad[k + 1];
+    const MatF& x = k == 0 ? input_of(ws) : ws.act[k];
     const int out = sizes_[k + 1], in = sizes_[k];
     if (params == ParamGrad::write) {
-      // dW = g act^T: act^T (B x in) is act read with its strides swapped.
-      gemm::product(out, in, B, view(g), transposed_view(ws.act[k]), out_view(dW_[k]));
+      // dW = g x^T: x^T (B x in) is x read with its strides swapped.
+      gemm::product(out, in, B, view(g), transposed_view(x), out_view(dW_[k]));
       db_[k] = g.rowwise().sum();
     }
     if (k == 0 && input == InputGrad::skip) break;
-    ws.Wt[k].noalias() = W_[k].transpose();
-    MatF& dx = k > 0 ? ws.grad[k] : ws.input_grad;
-    gemm::product(in, B, out, view(ws.Wt[k]), view(g), out_view(dx));
-    if (k > 0) dx = (ws.act[k].array() > 0.0f).select(dx, 0.0f);  // ReLU'
+    gemm::transpose(out, in, W_[k].data(), ws.Wt[k].data());
+    if (k > 0) {
+      // dX = W^T g, times ReLU' of the layer below (its output > 0), applied as stored.
+      gemm::Epilogue relu_prime;
+      relu_prime.mask = ws.act[k].data();
+      gemm::product(in, B, out, view(ws.Wt[k]), view(g), out_view(ws.grad[k]), relu_prime);
+    } else {
+      // Only the rows asked for. Each element is the same chain of FMAs in every tile of
+      // the kernel, so the rows computed are bit for bit those of the full product.
+      int r0 = std::min(std::max(input_rows_from, 0), in);
+      if (in - r0 < gemm::vector_width()) r0 = std::max(0, in - gemm::vector_width());
+      gemm::product(in - r0, B, out, {ws.Wt[k].data() + r0, 1, in}, view(g), {ws.input_grad.data() + r0, 1, in});
+    }
   }
 }
 

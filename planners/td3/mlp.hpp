@@ -23,6 +23,7 @@ enum class OutputActivation { identity, tanh };
 // Everything that changes per batch: activations and their gradients.
 struct MlpWorkspace {
   std::vector<MatF> act;   // act[0] = input (in x B), act[k] = output of layer k
+  const MatF* input = nullptr;  // when set, the input is read from here instead of act[0] (no copy)
   std::vector<MatF> grad;  // grad[k] = dLoss/d(pre-activation of layer k), k = 1..L
   MatF input_grad;         // dLoss/d(input) when asked for
   std::vector<MatF> Wt;    // Wt[k] = W_k^T (in x out), refreshed by each backward and narrow-output forward
@@ -47,12 +48,13 @@ class Mlp {
 
   // Sizes ws for `batch` columns (no allocation when already that size).
   void prepare(MlpWorkspace& ws, int batch) const;
-  // Forward over ws.act[0] (filled by the caller, in x B). Returns the output (out x B).
+  // Forward over ws.act[0] (filled by the caller, in x B) or *ws.input. Returns the output (out x B).
   const MatF& forward(MlpWorkspace& ws) const;
   // Backward from dLoss/d(output) in `dout` (out x B), after forward on the same ws.
   // ParamGrad::write: dW, db into this net's gradient buffers (overwrites them);
-  // InputGrad::write: also ws.input_grad = dLoss/d(input).
-  void backward(MlpWorkspace& ws, const MatF& dout, ParamGrad params, InputGrad input);
+  // InputGrad::write: also ws.input_grad = dLoss/d(input), only its rows from
+  // `input_rows_from` on (rounded down to one vector; the rows above are left as they were).
+  void backward(MlpWorkspace& ws, const MatF& dout, ParamGrad params, InputGrad input, int input_rows_from = 0);
 
   // target <- tau * this + (1 - tau) * target (TD3's soft target update).
   void soft_update_into(Mlp& target, float tau) const;

@@ -94,8 +94,13 @@ void Td3Agent::update() {
   Rng rng(mix_seed(seed_, static_cast<std::uint64_t>(updates_), 0x7D3));
   ++updates_;
   replay_.sample(rng, batch_);
+  // Inputs read in place: the actors read the batch's states, critic 2 (and its target)
+  // the [s, a] input that critic_input() writes into critic 1's workspace.
+  ws_actor_target_.input = &batch_.next_state;
+  ws_actor_.input = &batch_.state;
+  ws_critic2_target_.input = &ws_critic1_target_.act[0];
+  ws_critic2_.input = &ws_critic1_.act[0];
   // Target: next_action = clip(pi'(s') + clip(N(0, 0.2), -0.5, 0.5), -1, 1).
-  ws_actor_target_.act[0] = batch_.next_state;
   next_action_ = actor_target_.forward(ws_actor_target_);
   smooth_target_action(next_action_, rng, h_.policy_noise, h_.noise_clip);
   compute_target_Q();
@@ -111,7 +116,6 @@ void Td3Agent::update() {
 void Td3Agent::compute_target_Q() {
   critic_input(ws_critic1_target_, batch_.next_state, next_action_);
   const MatF& target_Q1 = critic1_target_.forward(ws_critic1_target_);
-  ws_critic2_target_.act[0] = ws_critic1_target_.act[0];
   const MatF& target_Q2 = critic2_target_.forward(ws_critic2_target_);
   clipped_double_q_target(batch_.reward, batch_.not_done, h_.gamma, target_Q1, target_Q2, target_Q_);
 }
@@ -120,7 +124,6 @@ void Td3Agent::compute_target_Q() {
 void Td3Agent::critic_step() {
   const float inv_B = 1.0f / static_cast<float>(h_.batch);
   critic_input(ws_critic1_, batch_.state, batch_.action);
-  ws_critic2_.act[0] = ws_critic1_.act[0];
   float loss = 0.0f;
   for (auto [net, ws, opt] : {std::tuple{&critic1_, &ws_critic1_, &critic1_optimizer_},
                               std::tuple{&critic2_, &ws_critic2_, &critic2_optimizer_}}) {
@@ -134,14 +137,15 @@ void Td3Agent::critic_step() {
   last_critic_loss_ = loss;
 }
 
-// Delayed actor step: L = -mean Q1(s, pi(s)); dL/da through Q1's input.
+// Delayed actor step: L = -mean Q1(s, pi(s)); dL/da through Q1's input. Critic 1's
+// input still holds the batch's states from the critic step: only the actions change,
+// and only the action rows of dL/d(input) are computed.
 void Td3Agent::actor_step() {
   const float inv_B = 1.0f / static_cast<float>(h_.batch);
-  ws_actor_.act[0] = batch_.state;
-  critic_input(ws_critic1_, batch_.state, actor_.forward(ws_actor_));
+  ws_critic1_.act[0].bottomRows(action_dim_) = actor_.forward(ws_actor_);
   critic1_.forward(ws_critic1_);
   dLoss_dQ_.setConstant(-inv_B);
-  critic1_.backward(ws_critic1_, dLoss_dQ_, ParamGrad::skip, InputGrad::write);
+  critic1_.backward(ws_critic1_, dLoss_dQ_, ParamGrad::skip, InputGrad::write, state_dim_);
   dLoss_daction_ = ws_critic1_.input_grad.bottomRows(action_dim_);
   actor_.backward(ws_actor_, dLoss_daction_, ParamGrad::write, InputGrad::skip);
   actor_optimizer_.step(actor_);
