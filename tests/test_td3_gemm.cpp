@@ -70,3 +70,24 @@ TEST(Td3Gemm, OverlappingTailTilesGiveTheSameBitsAsAFullTile) {
   gemm::product(64, 30, 64, {A.data(), 1, 74}, {B.data(), 1, 64}, {C64.data(), 1, 64});
   EXPECT_EQ(C74.topRows(64), C64);
 }
+
+TEST(Td3Gemm, TheMaskZeroesExactlyTheElementsWhoseMaskIsNotPositive) {
+  // ReLU' in the backward pass: the masked product equals the plain one where the
+  // mask is positive and is zero elsewhere, on the vector path and the scalar path.
+  for (const int m : {74, 5}) {
+    const MatF A = random_matrix(m, 64, 6), B = random_matrix(64, 30, 7), M = random_matrix(m, 30, 8);
+    MatF plain(m, 30), masked(m, 30);
+    gemm::product(m, 30, 64, {A.data(), 1, m}, {B.data(), 1, 64}, {plain.data(), 1, m});
+    gemm::Epilogue e;
+    e.mask = M.data();
+    gemm::product(m, 30, 64, {A.data(), 1, m}, {B.data(), 1, 64}, {masked.data(), 1, m}, e);
+    EXPECT_EQ(masked, (M.array() > 0.0f).select(plain, 0.0f).eval()) << m << " rows";
+  }
+}
+
+TEST(Td3Gemm, TransposeCopiesEveryElementOfNonSquareBlocks) {
+  const MatF W = random_matrix(37, 74, 9);
+  MatF Wt(74, 37);
+  gemm::transpose(37, 74, W.data(), Wt.data());
+  EXPECT_EQ(Wt, W.transpose().eval());
+}

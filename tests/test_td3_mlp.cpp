@@ -110,3 +110,21 @@ TEST(Td3Mlp, SoftUpdateMovesTargetByTau) {
   src.soft_update_into(dst, 0.25f);
   EXPECT_TRUE(dst.W()[1].isApprox(0.25f * src.W()[1] + 0.75f * before));
 }
+
+TEST(Td3Mlp, InputGradientRowsFromAnOffsetAreTheBitsOfTheFullGradient) {
+  // The actor step asks only for the action rows of the critic's input gradient.
+  Mlp net({74, 64, 64, 1}, OutputActivation::identity, 5);
+  MlpWorkspace ws;
+  net.prepare(ws, 40);
+  Rng rng(9);
+  for (int i = 0; i < ws.act[0].size(); ++i) ws.act[0].data()[i] = static_cast<float>(rng.normal());
+  MatF dout(1, 40);
+  for (int i = 0; i < dout.size(); ++i) dout.data()[i] = static_cast<float>(rng.normal());
+  net.forward(ws);
+  net.backward(ws, dout, ParamGrad::skip, InputGrad::write);
+  const MatF full = ws.input_grad;
+  ws.input_grad.setConstant(7.0f);
+  net.backward(ws, dout, ParamGrad::skip, InputGrad::write, 72);
+  EXPECT_EQ(ws.input_grad.bottomRows(2), full.bottomRows(2));
+  EXPECT_EQ(ws.input_grad(0, 0), 7.0f);  // rows above the last vector are not computed
+}
