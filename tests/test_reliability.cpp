@@ -176,9 +176,14 @@ TEST(BenchAll, DamagedResumeFilesAreRefusedNamingTheProblem) {
   doc = read_json(good);
   doc["runs"].push_back(doc["runs"][0]);
   write_text(dir / "oversized.json", doc.dump());
+  doc = read_json(good);
+  doc["runs"][0]["info"] = "DEEP";
+  std::string deep = doc.dump();
+  deep.replace(deep.find("\"DEEP\""), 6, std::string(100000, '[') + std::string(100000, ']'));
+  write_text(dir / "deep.json", deep);
   const std::pair<const char*, const char*> cases[] = {
       {"truncated.json", "malformed JSON"}, {"corrupt.json", "runs[1]: a damaged run"},
-      {"oversized.json", "runs[2] repeats an earlier run"}};
+      {"oversized.json", "runs[2] repeats an earlier run"}, {"deep.json", "nested deeper than 64 levels"}};
   for (const auto& [file, message] : cases) {
     const auto r = run_bench_all(sweep + " --resume " + (dir / file).string() + " --out " + (dir / "o.json").string());
     EXPECT_EQ(r.code, 2) << file << "\n" << r.output;

@@ -108,13 +108,23 @@ std::string config_difference(const nlohmann::json& mine, const nlohmann::json& 
   return where + " is " + shorten(theirs) + " in " + their_name + " but " + shorten(mine) + " in " + my_name;
 }
 
+// Documents the suite reads stay shallow: copies, comparisons and the writer recurse once per
+// level, so a crafted file nested thousands deep would overflow the stack (a bench document
+// is about 6 levels deep).
+constexpr int kMaxJsonDepth = 64;
+
 nlohmann::json read_json_file(const std::string& path, const std::string& flag) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(flag + " " + path + ": cannot be read (a folder)");
   std::ifstream f(path);
   if (!f) throw InputError(flag + " " + path + ": cannot be read");
+  const auto shallow = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > kMaxJsonDepth)
+      throw InputError(flag + " " + path + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return true;
+  };
   try {
-    return nlohmann::json::parse(f);
+    return nlohmann::json::parse(f, shallow);
   } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError(flag + " " + path + ": malformed JSON: " + e.what());
   }
