@@ -152,22 +152,11 @@ def better(a, b):
     return a["distance_m"] < b["distance_m"]
 
 
-def convergence_episode(ret):
-    """The C++ planner's convergence rule (README, TD3): window w = max(10, n / 20), moving
-    average MA of the episode return, band 5% of MA's range; the first episode from which MA
-    stays inside the band around its final value. -1 with fewer than w episodes."""
-    n = len(ret)
-    w = max(10, n // 20)
-    if n < w:
-        return -1
-    c = np.cumsum(np.asarray(ret, float))
-    ma = np.array([(c[e] - (c[e - w] if e >= w else 0.0)) / min(e + 1, w) for e in range(n)])
-    tail = ma[w - 1:]
-    band = 0.05 * (tail.max() - tail.min())
-    e = n - 1
-    while e >= w - 1 and abs(ma[e] - ma[n - 1]) <= band:
-        e -= 1
-    return e + 2
+def exploration_sigma(p, ep):
+    """Exploration std of episode ep: max(expl_floor, expl_noise * expl_decay^k), k = ep, or
+    ep * 8000 / episodes under expl_schedule = budget (the C++ planner's sigma)."""
+    k = ep * 8000.0 / p["episodes"] if p["expl_schedule"] == "budget" else float(ep)
+    return max(p["expl_floor"], p["expl_noise"] * p["expl_decay"] ** k)
 
 
 def explore_action(agent, s, sigma, rng, p, vector, transitions):
@@ -194,14 +183,13 @@ def train(gu_count, seed, overrides=None, max_steps=None, log=None):
     eval_env = UavVlcEnv(gu_count, seed, planner="td3", planner_params=overrides)
     agent = Td3(env.observation_space.shape[0], 2, p)
     vector = p["action"] == "vector"
-    decay_scale = 8000.0 / p["episodes"] if p["expl_schedule"] == "budget" else 1.0
     best, best_actor, best_ep, first_all = None, None, 0, -1
-    returns, transitions, ep = [], 0, 0
+    returns, lengths, evals, transitions, ep = [], [], [], 0, 0
     area = env.scenario.area_m
     for ep in range(p["episodes"]):
         if max_steps is not None and transitions >= max_steps:
             break
-        sigma = p["expl_noise"] * p["expl_decay"] ** (ep * decay_scale)
+        sigma = exploration_sigma(p, ep)
         start = None
         if p["random_start"] > 0.0 and rng.random() < p["random_start"]:
             start = (rng.uniform(0.0, area), rng.uniform(0.0, area))
@@ -217,8 +205,11 @@ def train(gu_count, seed, overrides=None, max_steps=None, log=None):
             ret += r
             s, done = s2, term or trunc
         returns.append(ret)
+        lengths.append(info["slots"])
         if (ep + 1) % p["eval_every"] == 0 or ep + 1 == p["episodes"]:
             g = greedy_rollout(agent.actor, eval_env)
+            evals.append({"episode": ep + 1, "distance_m": g["distance_m"], "served": g["served"],
+                          "complete": g["complete"]})
             if g["complete"] and first_all < 0:
                 first_all = ep + 1
             if best is None or better(g, best):
@@ -232,13 +223,16 @@ def train(gu_count, seed, overrides=None, max_steps=None, log=None):
     if best is None or better(final, best):
         best, best_actor, best_ep = final, agent.actor, episodes_run
     chosen = best if p["select"] == "best" else final
+    curve = uavvlc.analyze_curve(returns, lengths)  # the C++ planner's convergence rule, bound
     info = {"episodes_run": episodes_run, "train_time_s": train_s, "updates": agent.it, "transitions": agent.size,
-            "state_dim": env.observation_space.shape[0], "convergence_episode": convergence_episode(returns),
+            "state_dim": env.observation_space.shape[0], "convergence_episode": curve["convergence_episode"],
+            "convergence_steps": curve["convergence_steps"], "curve": curve,
             "first_greedy_served_all_episode": first_all, "selected": p["select"],
             "selected_episode": best_ep if p["select"] == "best" else episodes_run,
             "greedy_served": chosen["served"], "greedy_complete": chosen["complete"],
             "greedy_distance_m": chosen["distance_m"], "torch_threads": torch.get_num_threads(),
-            "torch_version": torch.__version__, "learning_curve": {"episode_return": returns}}
+            "torch_version": torch.__version__,
+            "learning_curve": {"episode_return": returns, "episode_length": lengths, "greedy_eval": evals}}
     status = "exact" if chosen["complete"] else "approximate"
     return uavvlc.path_entry(PLANNER, gu_count, seed, chosen["path"], plan_time_s=time.perf_counter() - t0,
                              status=status, info=info)
@@ -309,6 +303,20 @@ def bootstrap_ci(diffs, reps=10000, seed=20261214):
     return [float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))]
 
 
+def convergence_of(run):
+    """Convergence episode and steps of a run by the C++ rule (uavvlc.analyze_curve), recomputed
+    from its recorded curve so that documents written by any version compare alike; steps is
+    None when the curve has no episode lengths."""
+    lc = run["info"]["learning_curve"]
+    lengths = lc.get("episode_length", [])
+    c = uavvlc.analyze_curve(lc["episode_return"], lengths)
+    return c["convergence_episode"], (c["convergence_steps"] if lengths else None)
+
+
+def mean_or_none(values):
+    return float(np.mean(values)) if values and None not in values else None
+
+
 def compare_group(runs_a, runs_b):
     """td3 (a) vs td3-torch (b) on the same (I, seed) cells."""
     keys = sorted(set(runs_a) & set(runs_b))
@@ -324,7 +332,8 @@ def compare_group(runs_a, runs_b):
         out[name] = {"served_all": sum(r["served_all"] for r in rs),
                      "distance_mean_m": float(np.mean(dist)) if dist else None,
                      "distance_std_m": float(np.std(dist, ddof=1)) if len(dist) > 1 else None,
-                     "convergence_episode_mean": float(np.mean([r["info"]["convergence_episode"] for r in rs])),
+                     "convergence_episode_mean": mean_or_none([convergence_of(r)[0] for r in rs]),
+                     "convergence_steps_mean": mean_or_none([convergence_of(r)[1] for r in rs]),
                      "train_time_mean_s": float(np.mean([r["info"]["train_time_s"] for r in rs]))}
     return out
 
@@ -343,7 +352,8 @@ def compare(argv):
     a, b = runs_of(docs[0], "td3"), runs_of(docs[1], PLANNER)
     result = {"by_gu_count": {}, "all": compare_group(a, b), "sources": argv[:2],
               "difference": "td3-torch minus td3, over cells where both served every GU",
-              "ci": "percentile bootstrap, 10000 resamples of the paired differences"}
+              "ci": "percentile bootstrap, 10000 resamples of the paired differences",
+              "convergence": "uavvlc.analyze_curve (the td3 planner's rule) on each run's recorded episode returns"}
     for g in sorted({k[0] for k in a}):
         result["by_gu_count"][str(g)] = compare_group({k: v for k, v in a.items() if k[0] == g},
                                                       {k: v for k, v in b.items() if k[0] == g})

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 
@@ -61,6 +62,21 @@ CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int
   while (e >= s.window - 1 && std::abs(ma[e] - s.final_ma) <= band) --e;
   s.settled_episode = e + 2;
   return s;
+}
+
+void to_json(nlohmann::json& j, const CurveSummary& s) {
+  j = {{"window", s.window},
+       {"peak_ma", s.peak_ma},
+       {"low_ma", s.low_ma},
+       {"final_ma", s.final_ma},
+       {"peak_episode", s.peak_episode},
+       {"convergence_episode", s.convergence_episode},
+       {"convergence_steps", s.convergence_steps},
+       {"settled_episode", s.settled_episode},
+       {"final_drop", s.final_drop},
+       {"last_quarter_mean", s.last_quarter_mean},
+       {"last_quarter_std", s.last_quarter_std},
+       {"last_quarter_cv", s.last_quarter_cv}};
 }
 
 }  // namespace uavvlc::td3

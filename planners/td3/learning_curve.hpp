@@ -3,6 +3,7 @@
 // the convergence rule of Fig. 2(c) ("converges in about 2000 instead of 4000", Sec. IV)
 // read both in episodes and in environment steps (time slots), how much of its best level
 // the curve has lost by the end, and the oscillation of its last quarter.
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 namespace uavvlc::td3 {
@@ -22,6 +23,9 @@ struct CurveSummary {
   double last_quarter_std = 0.0;  // its (population) standard deviation
   double last_quarter_cv = 0.0;   // std / |mean| (0 when the mean is 0): the oscillation measure
 };
+
+/// Every field of the summary under its own name (the planner's info.curve, the Python binding).
+void to_json(nlohmann::json& j, const CurveSummary& s);
 
 /// Analyses episode returns `ret` and lengths `len` (same size; len may be empty, then the
 /// step counts stay -1). Throws std::invalid_argument when sizes differ.

@@ -422,11 +422,7 @@ nlohmann::json Td3Planner::info_json(const LearningCurve& curve, Td3Agent& agent
        "first episode at which the moving average (window " + std::to_string(cs.window) +
            " = max(10, episodes/20)) of the episode return comes within 5% of its range of its highest value; "
            "steps: the slots flown up to it"},
-      {"curve",
-       {{"peak_episode", cs.peak_episode}, {"peak_ma", cs.peak_ma}, {"final_ma", cs.final_ma},
-        {"settled_episode", cs.settled_episode}, {"final_drop", cs.final_drop},
-        {"last_quarter_mean", cs.last_quarter_mean}, {"last_quarter_std", cs.last_quarter_std},
-        {"last_quarter_cv", cs.last_quarter_cv}}},
+      {"curve", cs},
       {"first_greedy_served_all_episode", curve.first_served_all},
       {"selected", best_select ? "best" : "final"},
       {"selected_episode", best_select ? best.episode : episodes_run},

@@ -16,6 +16,7 @@
 #include "env/params.hpp"
 #include "env/scenario.hpp"
 #include "planners/registry.hpp"
+#include "planners/td3/learning_curve.hpp"
 #include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_planner.hpp"
 
@@ -295,6 +296,11 @@ PYBIND11_MODULE(_core, m) {
     p->set_params(overrides.is_none() ? json::object() : from_py(overrides));
     return to_py(p->params());
   }, py::arg("name"), py::arg("overrides") = py::none(), "A planner's parameters in force (declared defaults + overrides).");
+  m.def("analyze_curve", [](const std::vector<double>& ret, const std::vector<int>& len) {
+    return to_py(json(td3::analyze_curve(ret, len)));
+  }, py::arg("returns"), py::arg("lengths") = std::vector<int>{},
+        "The td3 planners' learning-curve summary (planners/td3/learning_curve.hpp) of episode returns "
+        "(and lengths in slots): convergence_episode, convergence_steps, peak, final_drop, last-quarter cv, ...");
   m.def("score_paths", [](const py::object& doc, bool record) { return to_py(score_paths(from_py(doc), record)); },
         py::arg("paths_doc"), py::arg("record_paths") = false, "bench_all score on a uavvlc.paths/1 object.");
   m.attr("PATHS_SCHEMA") = kPathsSchema;

@@ -1,8 +1,11 @@
 """tools/td3_torch.py trains on UavVlcEnv and its roll-outs are scored by bench_all (smoke)."""
+import importlib.util
 import json
 import os
 import sys
 
+import pytest
+import uavvlc
 from conftest import SOURCE, run
 
 TOOL = os.path.join(SOURCE, "tools", "td3_torch.py")
@@ -18,6 +21,9 @@ def test_a_few_hundred_training_steps_give_a_scorable_td3_torch_path(bench_all, 
     e = doc["paths"][0]
     assert e["planner"] == "td3-torch" and e["info"]["updates"] > 0 and e["info"]["torch_threads"] == 1
     assert e["info"]["episodes_run"] >= 1
+    lc = e["info"]["learning_curve"]
+    assert len(lc["episode_length"]) == len(lc["episode_return"]) == e["info"]["episodes_run"]
+    assert e["info"]["curve"] == uavvlc.analyze_curve(lc["episode_return"], lc["episode_length"])
     r = run([bench_all, "score", str(paths), "--out", str(out), "--quiet"])
     assert r.returncode == 0, r.stderr
     run_ = json.loads(out.read_text())["runs"][0]
@@ -30,3 +36,35 @@ def test_a_few_hundred_training_steps_give_a_scorable_td3_torch_path(bench_all, 
 def test_bad_td3_parameters_exit_2_before_training(tmp_path):
     r = run([sys.executable, TOOL, "--set", "reward_form=sum", "--out", str(tmp_path / "p.json")])
     assert r.returncode == 2 and "reward_form" in r.stderr and not (tmp_path / "p.json").exists()
+
+
+def _tool_module():
+    spec = importlib.util.spec_from_file_location("td3_torch", TOOL)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_the_binding_summarises_a_learning_curve_as_the_td3_planner_does(bench_all, tmp_path):
+    out = tmp_path / "td3.json"
+    r = run([bench_all, "--planners", "td3", "--gu-counts", "5", "--seeds", "1", "--td3-episodes", "30",
+             "--quiet", "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    info = json.loads(out.read_text())["runs"][0]["info"]
+    lc = info["learning_curve"]
+    curve = uavvlc.analyze_curve(lc["episode_return"], lc["episode_length"])
+    assert curve == info["curve"]
+    assert curve["convergence_episode"] == info["convergence_episode"] and curve["window"] == 10
+    assert uavvlc.analyze_curve(lc["episode_return"])["convergence_steps"] == -1
+    with pytest.raises(ValueError, match="differ in size"):
+        uavvlc.analyze_curve([0.0, 1.0], [1])
+
+
+def test_the_exploration_std_follows_the_planners_schedule_and_floor():
+    tool = _tool_module()
+    p = uavvlc.planner_params("td3", {"expl_floor": 0.1})
+    assert tool.exploration_sigma(p, 0) == 1.0
+    assert tool.exploration_sigma(p, 100) == pytest.approx(0.999 ** 100)
+    assert tool.exploration_sigma(p, 5000) == 0.1  # 0.999^5000 = 0.0067 is below the floor
+    q = uavvlc.planner_params("td3", {"expl_schedule": "budget", "episodes": 800})
+    assert tool.exploration_sigma(q, 100) == pytest.approx(0.999 ** 1000)
