@@ -11,6 +11,7 @@
 #include "env/errors.hpp"
 #include "env/rng.hpp"
 #include "planners/td3/checkpoint.hpp"
+#include "planners/td3/n_step.hpp"
 #include "planners/td3/td3_agent.hpp"
 
 using namespace uavvlc;
@@ -285,4 +286,77 @@ TEST(Td3Update, ActorAndTargetsChangeOnlyEveryPolicyDelayUpdates) {
     EXPECT_EQ(agent.actor_target().W()[1] != actor_t, delayed_step) << "update " << k;
     EXPECT_EQ(agent.critic2_target().W()[1] != critic_t, delayed_step) << "update " << k;
   }
+}
+
+namespace {
+// What an NStepWindow emits: (first state, R, next state, done, bootstrap weight).
+struct Emitted {
+  float s0, R, sn;
+  bool done;
+  float weight;
+};
+VecF scalar(float v) {
+  VecF x(1);
+  x(0) = v;
+  return x;
+}
+}  // namespace
+
+TEST(NStepReturns, InsideAnEpisodeEachSlotGetsItsNextNDiscountedRewards) {
+  NStepWindow w(3, 0.5f);
+  std::vector<Emitted> out;
+  const auto sink = [&out](const VecF& s0, const VecF&, float R, const VecF& sn, bool done, float weight) {
+    out.push_back({s0(0), R, sn(0), done, weight});
+  };
+  const float r[] = {1, 2, 4, 8};
+  for (int t = 0; t < 4; ++t) {
+    w.push(scalar(t), scalar(0), r[t]);
+    if (w.full()) w.emit_oldest(scalar(t + 1), false, sink);
+  }
+  ASSERT_EQ(out.size(), 2u);
+  // Slot 0: 1 + 0.5 * 2 + 0.25 * 4 = 3, bootstrapped from s_3 with gamma^2 on top of gamma.
+  EXPECT_EQ(out[0].s0, 0.0f);
+  EXPECT_EQ(out[0].R, 3.0f);
+  EXPECT_EQ(out[0].sn, 3.0f);
+  EXPECT_EQ(out[0].weight, 0.25f);
+  EXPECT_EQ(out[1].R, 2.0f + 2.0f + 2.0f);
+  // Truncation: the two pending slots bootstrap from the last state with fewer steps.
+  w.flush(scalar(9), false, sink);
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(out[2].R, 4.0f + 4.0f);
+  EXPECT_EQ(out[2].weight, 0.5f);
+  EXPECT_EQ(out[3].R, 8.0f);
+  EXPECT_EQ(out[3].weight, 1.0f);
+  EXPECT_FALSE(out[3].done);
+  // Completion: nothing pending bootstraps.
+  w.clear();
+  w.push(scalar(0), scalar(0), 1.0f);
+  w.push(scalar(1), scalar(0), 1.0f);
+  w.flush(scalar(2), true, sink);
+  ASSERT_EQ(out.size(), 6u);
+  EXPECT_TRUE(out[4].done && out[5].done);
+  EXPECT_EQ(out[4].R, 1.5f);
+}
+
+TEST(NStepReturns, OneStepStoresTheTransitionItself) {
+  NStepWindow w(1, 0.99f);
+  std::vector<Emitted> out;
+  const auto sink = [&out](const VecF& s0, const VecF&, float R, const VecF& sn, bool done, float weight) {
+    out.push_back({s0(0), R, sn(0), done, weight});
+  };
+  w.push(scalar(4), scalar(0), 0.123f);
+  ASSERT_TRUE(w.full());
+  w.emit_oldest(scalar(5), false, sink);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].R, 0.123f);
+  EXPECT_EQ(out[0].weight, 1.0f);
+  EXPECT_EQ(out[0].sn, 5.0f);
+}
+
+TEST(NStepReturns, TheBootstrapWeightScalesTheStoredNotDone) {
+  ReplayBuffer b(1, 1, 4);
+  b.add(scalar(0), scalar(0), 1.0f, scalar(1), false, 0.25f);
+  b.add(scalar(0), scalar(0), 1.0f, scalar(1), true, 0.25f);
+  EXPECT_EQ(b.not_done()(0, 0), 0.25f);
+  EXPECT_EQ(b.not_done()(0, 1), 0.0f);
 }

@@ -122,6 +122,32 @@ TEST(Td3Planner, PaperEncodingAndDefaultEncodingPlan) {
   }
 }
 
+TEST(Td3Planner, UpdatesPerStepAndNStepAreLeversThatChangeTraining) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
+  auto run = [&](const nlohmann::json& extra) {
+    auto p = make_planner("td3");
+    auto params = small_budget();
+    params.update(extra);
+    p->set_params(params);
+    return p->solve(sc, 7, TerminationCondition());
+  };
+  const auto base = run(nlohmann::json::object());
+  const auto explicit_defaults = run({{"updates_per_step", 1}, {"n_step", 1}});
+  EXPECT_EQ(base.path, explicit_defaults.path);
+  EXPECT_EQ(base.info.at("learning_curve"), explicit_defaults.info.at("learning_curve"));
+  // Twice the updates after the same warm-up: the learning_starts transitions never update.
+  const auto twice = run({{"updates_per_step", 2}});
+  const auto u1 = base.info.at("updates").get<long long>(), t1 = base.info.at("transitions").get<long long>();
+  const auto u2 = twice.info.at("updates").get<long long>(), t2 = twice.info.at("transitions").get<long long>();
+  EXPECT_EQ(u1, t1 - 300);
+  EXPECT_EQ(u2, 2 * (t2 - 300));
+  // Three-step returns store as many transitions and train on other targets.
+  const auto n3 = run({{"n_step", 3}});
+  EXPECT_NE(n3.info.at("learning_curve").at("critic_loss"), base.info.at("learning_curve").at("critic_loss"));
+  EXPECT_EQ(n3.path.front(), sc.start);
+}
+
 TEST(Td3Planner, BadParametersAreNamed) {
   auto p = make_planner("td3");
   using ::testing::HasSubstr;

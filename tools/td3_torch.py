@@ -200,8 +200,9 @@ def train(gu_count, seed, overrides=None, max_steps=None, log=None):
             transitions += 1
             s2, r, term, trunc, info = env.step(a)
             agent.remember(s, a, r, s2, term)  # truncation bootstraps, completion does not
-            if agent.size > p["learning_starts"]:
-                agent.update(rng)
+            for _ in range(p["updates_per_step"]):
+                if agent.size > p["learning_starts"]:
+                    agent.update(rng)
             ret += r
             s, done = s2, term or trunc
         returns.append(ret)
@@ -372,7 +373,9 @@ def main(argv=None):
     torch.set_num_threads(a.threads)
     log = None if a.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
     try:
-        uavvlc.planner_params("td3", overrides)  # bad parameters: fail before any training
+        p = uavvlc.planner_params("td3", overrides)  # bad parameters: fail before any training
+        if p["n_step"] != 1:
+            raise ValueError(f"n_step = {p['n_step']}: td3_torch.py implements one-step returns only; allowed: 1")
         for g in gus:
             UavVlcEnv(g, 1, planner="td3", planner_params=overrides)
     except ValueError as e:

@@ -36,13 +36,15 @@ class ReplayBuffer {
 
   // done = true only for a terminal transition (mission complete): it does not
   // bootstrap. Hitting the step cap is not terminal and is stored with done = false.
+  // not_done holds `bootstrap` (1 for one-step TD3; gamma^{m-1} for an m-step return,
+  // n_step.hpp) on a transition that bootstraps.
   template <class S, class A, class S2>
-  void add(const S& s, const A& a, float r, const S2& s2, bool done) {
+  void add(const S& s, const A& a, float r, const S2& s2, bool done, float bootstrap = 1.0f) {
     s_.col(next_) = s;
     a_.col(next_) = a;
     s2_.col(next_) = s2;
     r_(0, next_) = r;
-    nd_(0, next_) = done ? 0.0f : 1.0f;
+    nd_(0, next_) = done ? 0.0f : bootstrap;
     next_ = (next_ + 1) % capacity_;
     size_ = std::min(size_ + 1, capacity_);
   }

@@ -46,8 +46,11 @@ class Td3Agent {
 
   // Greedy action pi(s) in [-1, 1]^action_dim.
   VecF act(const VecF& state);
-  // Stores a transition; done = terminal (does not bootstrap).
-  void remember(const VecF& s, const VecF& a, float r, const VecF& s2, bool done) { replay_.add(s, a, r, s2, done); }
+  // Stores a transition; done = terminal (does not bootstrap); bootstrap scales the
+  // discounted target of a multi-step return (ReplayBuffer::add).
+  void remember(const VecF& s, const VecF& a, float r, const VecF& s2, bool done, float bootstrap = 1.0f) {
+    replay_.add(s, a, r, s2, done, bootstrap);
+  }
   bool ready() const { return replay_.size() > h_.learning_starts; }
   // One TD3 update: a critic step and, every policy_delay calls, an actor step and
   // the soft target updates. Batch indices and smoothing noise come from

@@ -17,6 +17,7 @@
 #include "env/text.hpp"
 #include "planners/planner.hpp"
 #include "planners/td3/learning_curve.hpp"
+#include "planners/td3/n_step.hpp"
 #include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
 
@@ -63,6 +64,7 @@ struct Td3Options {
          policy_noise = Td3Hyper{}.policy_noise, noise_clip = Td3Hyper{}.noise_clip;
   HeadingNoise heading_noise = HeadingNoise::clip;
   double random_start = 0.5;
+  int updates_per_step = 1, n_step = 1;  // levers (docs/td3.md): 1 and 1 are the authors' TD3
   int eval_every = 1;
   Select select = Select::best;
   bool progress = true;
@@ -226,6 +228,8 @@ class Td3Planner final : public Planner {
   friend EnvOptions td3::env_options(const Planner& planner);
   EnvOptions environment() const;
   double episode_sigma(int ep) const;
+  void explore_action(Td3Agent& agent, const VecF& s, double sigma, Rng& explore, long long transitions,
+                      VecF& a) const;
   EpisodeStats train_episode(const Scenario& sc, PheromoneEnv& env, Td3Agent& agent, Rng& explore, int ep,
                              long long& transitions) const;
   nlohmann::json info_json(const LearningCurve& curve, Td3Agent& agent, const PheromoneEnv& env, int episodes_run,
@@ -282,6 +286,11 @@ void Td3Planner::declare_all() {
   declare_param("random_start", o_.random_start, {0, 1},
                 "fraction of training episodes started at a uniform random position (exploring starts; deviation, "
                 "docs/td3.md; paper: 0)");
+  declare_param("updates_per_step", o_.updates_per_step, {1, 64},
+                "TD3 updates after each environment step (lever, docs/td3.md; TD3's authors: 1)");
+  declare_param("n_step", o_.n_step, {1, 64},
+                "n-step returns in the replay buffer: R = sum_{k<n} gamma^k r, bootstrapped with gamma^n (lever, "
+                "docs/td3.md; TD3's authors: 1)");
   declare_param("eval_every", o_.eval_every, {1, 1e6}, "greedy evaluation every K episodes (learning curve)");
   declare_param("select", o_.select, {{"best", Select::best}, {"final", Select::final}},
                 "planned path: greedy roll-out of the best-evaluated policy snapshot, or of the final policy");
@@ -319,6 +328,23 @@ double Td3Planner::episode_sigma(int ep) const {
   return std::max(o_.expl_floor, o_.expl_noise * std::pow(o_.expl_decay, ep * scale));
 }
 
+// Algorithm 1 line 6: a = pi(s) + sigma eps, kept inside the action box (TD3 clips;
+// heading_noise = wrap wraps the angle action's heading around the circle instead); uniform
+// random actions for the first `warmup` transitions (TD3's start_timesteps).
+void Td3Planner::explore_action(Td3Agent& agent, const VecF& s, double sigma, Rng& explore, long long transitions,
+                                VecF& a) const {
+  if (transitions < o_.warmup) {
+    for (int k = 0; k < 2; ++k) a(k) = static_cast<float>(2.0 * explore.uniform() - 1.0);
+    return;
+  }
+  // Wrapping is for the angle action only: under the vector action a_0 is a coordinate.
+  const bool wrap_heading = o_.heading_noise == HeadingNoise::wrap && o_.action == ActionForm::angle;
+  const VecF pi = agent.act(s);
+  a(0) = pi(0) + static_cast<float>(sigma * explore.normal());
+  a(1) = std::clamp(pi(1) + static_cast<float>(sigma * explore.normal()), -1.0f, 1.0f);
+  a(0) = wrap_heading ? wrap_unit(a(0)) : std::clamp(a(0), -1.0f, 1.0f);
+}
+
 // One training episode (Algorithm 1, lines 4-12).
 EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td3Agent& agent, Rng& explore, int ep,
                                        long long& transitions) const {
@@ -331,26 +357,22 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
     env.reset(s, {explore.uniform(0.0, D), explore.uniform(0.0, D)});
   else
     env.reset(s);
-  // Wrapping is for the angle action only: under the vector action a_0 is a coordinate.
-  const bool wrap_heading = o_.heading_noise == HeadingNoise::wrap && o_.action == ActionForm::angle;
+  NStepWindow window(o_.n_step, static_cast<float>(o_.gamma));
+  const auto remember = [&agent](const VecF& s0, const VecF& a0, float R, const VecF& sn, bool done, float w) {
+    agent.remember(s0, a0, R, sn, done, w);
+  };
   EpisodeStats st;
   bool done = env.mission().complete();
   while (!done) {
-    if (transitions < o_.warmup) {
-      // TD3's start_timesteps: uniform random actions until learning starts.
-      for (int k = 0; k < 2; ++k) a(k) = static_cast<float>(2.0 * explore.uniform() - 1.0);
-    } else {
-      // Algorithm 1 line 6: a_n = pi(s_n) + sigma eps, kept inside the action box (TD3 clips;
-      // heading_noise = wrap wraps the angle action's heading around the circle instead).
-      const VecF pi = agent.act(s);
-      a(0) = pi(0) + static_cast<float>(sigma * explore.normal());
-      a(1) = std::clamp(pi(1) + static_cast<float>(sigma * explore.normal()), -1.0f, 1.0f);
-      a(0) = wrap_heading ? wrap_unit(a(0)) : std::clamp(a(0), -1.0f, 1.0f);
-    }
+    explore_action(agent, s, sigma, explore, transitions, a);
     ++transitions;
     const EnvStep step = env.step(a, s2);
-    agent.remember(s, a, step.reward, s2, step.terminal);
-    if (agent.ready()) {
+    window.push(s, a, step.reward);
+    if (step.terminal || step.truncated)
+      window.flush(s2, step.terminal, remember);
+    else if (window.full())
+      window.emit_oldest(s2, false, remember);
+    for (int k = 0; k < o_.updates_per_step && agent.ready(); ++k) {
       agent.update();
       st.critic_loss_sum += agent.last_critic_loss();
       ++st.updates;

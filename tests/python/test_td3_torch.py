@@ -36,6 +36,8 @@ def test_a_few_hundred_training_steps_give_a_scorable_td3_torch_path(bench_all, 
 def test_bad_td3_parameters_exit_2_before_training(tmp_path):
     r = run([sys.executable, TOOL, "--set", "reward_form=sum", "--out", str(tmp_path / "p.json")])
     assert r.returncode == 2 and "reward_form" in r.stderr and not (tmp_path / "p.json").exists()
+    r = run([sys.executable, TOOL, "--set", "n_step=3", "--out", str(tmp_path / "p.json")])
+    assert r.returncode == 2 and "n_step = 3" in r.stderr and not (tmp_path / "p.json").exists()
 
 
 def _tool_module():
