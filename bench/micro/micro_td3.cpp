@@ -46,6 +46,7 @@ Td3Hyper bench_hyper(int hidden) {
   Td3Hyper h;
   h.actor_hidden = h.critic_hidden = {hidden, hidden};
   h.learning_starts = 0;
+  h.buffer_capacity = 100000;  // the PyTorch peer's N: both gather from a buffer far larger than the caches
   return h;
 }
 

@@ -23,7 +23,7 @@ struct Td3Hyper {
   float noise_clip = 0.5f;         // ... clipped to +-0.5
   int policy_delay = 2;            // actor and targets every 2 critic updates
   int learning_starts = 2000;      // R_th: update only once |R| > R_th
-  int buffer_capacity = 100000;   // transitions kept (ring); ~50 MB at I = 30
+  int buffer_capacity = 1000000;  // transitions kept (ring), the authors' 1e6; pages fill as it does (592 MB full at I = 30)
 };
 
 // Target policy smoothing, in place: next_action <- clip(next_action + clip(N(0, policy_noise),

@@ -273,7 +273,8 @@ void Td3Planner::declare_all() {
                 "lower bound of the decayed exploration std (paper: 0; TD3's authors: a constant 0.1)");
   declare_param("batch", o_.batch, {1, 65536}, "mini-batch |B|");
   declare_param("learning_starts", o_.learning_starts, {0, 1e9}, "R_th: updates start once |R| > R_th");
-  declare_param("buffer_capacity", o_.buffer_capacity, {1, 1e8}, "replay buffer transitions (ring)");
+  declare_param("buffer_capacity", o_.buffer_capacity, {1, 1e8},
+                "replay buffer transitions (ring; TD3's authors: 1e6; the earlier 1e5 collapsed training, docs/paper-budget.md)");
   declare_param("lr", o_.lr, {1e-9, 1}, "Adam learning rate (actor and critics)");
   declare_param("gamma", o_.gamma, {0, 1}, "discount");
   declare_param("tau", o_.tau, {0, 1}, "soft target update rate");
