@@ -294,6 +294,14 @@ def fisher_two_sided(a, n1, b, n2):
     return min(1.0, sum(pmf(x) for x in range(max(0, k - n2), min(k, n1) + 1) if pmf(x) <= p0 * (1 + 1e-9)))
 
 
+def sign_test_two_sided(k, n):
+    """Exact two-sided sign test: k of n nonzero paired differences negative, p under p = 1/2."""
+    if n == 0:
+        return None
+    tail = sum(math.comb(n, x) for x in range(0, min(k, n - k) + 1)) / 2.0 ** n
+    return min(1.0, 2.0 * tail)
+
+
 def bootstrap_ci(diffs, reps=10000, seed=20261214):
     """Percentile bootstrap 95% interval of the mean of paired differences."""
     d = np.asarray(diffs, float)
@@ -323,8 +331,13 @@ def compare_group(runs_a, runs_b):
     keys = sorted(set(runs_a) & set(runs_b))
     both = [k for k in keys if runs_a[k]["served_all"] and runs_b[k]["served_all"]]
     diffs = [runs_b[k]["distance_m"] - runs_a[k]["distance_m"] for k in both]
+    rel = [runs_b[k]["distance_m"] / runs_a[k]["distance_m"] - 1.0 for k in both]
+    shorter = sum(d < 0 for d in diffs)
     out = {"cells": len(keys), "both_served_all": len(both), "distance_diff_mean_m": float(np.mean(diffs)) if diffs else None,
-           "distance_diff_ci95_m": bootstrap_ci(diffs)}
+           "distance_diff_ci95_m": bootstrap_ci(diffs),
+           "distance_rel_diff_mean": float(np.mean(rel)) if rel else None, "distance_rel_diff_ci95": bootstrap_ci(rel),
+           "torch_shorter": shorter, "torch_longer": sum(d > 0 for d in diffs),
+           "sign_test_p": sign_test_two_sided(shorter, sum(d != 0 for d in diffs))}
     sa, sb = sum(runs_a[k]["served_all"] for k in keys), sum(runs_b[k]["served_all"] for k in keys)
     out["served_all_fisher_p"] = fisher_two_sided(sa, len(keys), sb, len(keys))
     for name, runs in (("td3", runs_a), ("td3-torch", runs_b)):
@@ -340,20 +353,27 @@ def compare_group(runs_a, runs_b):
 
 
 def compare(argv):
-    """td3_torch.py compare CPP.json TORCH.json OUT.json: the side-by-side statistics."""
+    """td3_torch.py compare CPP.json[,CPP2.json...] TORCH.json OUT.json: the side-by-side statistics
+    (several C++ documents are joined by (I, seed), a later one's cell replacing an earlier's)."""
     if len(argv) != 3:
-        print("usage: td3_torch.py compare CPP_BENCH.json TORCH_SCORED.json OUT.json", file=sys.stderr)
+        print("usage: td3_torch.py compare CPP_BENCH.json[,MORE.json] TORCH_SCORED.json OUT.json", file=sys.stderr)
         return 2
-    docs = []
-    for f in argv[:2]:
-        with open(f) as fh:
-            docs.append(json.load(fh))
-    def runs_of(doc, planner):
-        return {(r["gu_count"], r["seed"]): r for r in doc["runs"] if r["planner"] == planner}
-    a, b = runs_of(docs[0], "td3"), runs_of(docs[1], PLANNER)
+
+    def runs_of(files, planner):
+        runs = {}
+        for f in files:
+            with open(f) as fh:
+                runs.update({(r["gu_count"], r["seed"]): r for r in json.load(fh)["runs"] if r["planner"] == planner})
+        return runs
+    try:
+        a, b = runs_of(argv[0].split(","), "td3"), runs_of([argv[1]], PLANNER)
+    except (OSError, ValueError, KeyError) as e:
+        print(f"td3_torch compare: error: {e}", file=sys.stderr)
+        return 2
     result = {"by_gu_count": {}, "all": compare_group(a, b), "sources": argv[:2],
               "difference": "td3-torch minus td3, over cells where both served every GU",
-              "ci": "percentile bootstrap, 10000 resamples of the paired differences",
+              "ci": "percentile bootstrap, 10000 resamples of the paired differences (rel: td3-torch / td3 - 1)",
+              "sign_test": "exact two-sided sign test of the paired differences",
               "convergence": "uavvlc.analyze_curve (the td3 planner's rule) on each run's recorded episode returns"}
     for g in sorted({k[0] for k in a}):
         result["by_gu_count"][str(g)] = compare_group({k: v for k, v in a.items() if k[0] == g},
