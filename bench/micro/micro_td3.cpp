@@ -72,9 +72,13 @@ static void BM_FmaPeak(benchmark::State& st) {
 }
 BENCHMARK(BM_FmaPeak)->Unit(benchmark::kMillisecond);
 
+// One TD3 update at batch 256: arg 0 the hidden width, arg 1 the replay buffer's capacity
+// (a full buffer of random transitions: 100,000 as the PyTorch peer, 1,000,000 the td3
+// planners' default, whose gather from 272-592 MB pays for TLB misses).
 static void BM_Td3Update(benchmark::State& st) {
   const int hidden = static_cast<int>(st.range(0));
-  const Td3Hyper h = bench_hyper(hidden);
+  Td3Hyper h = bench_hyper(hidden);
+  h.buffer_capacity = static_cast<int>(st.range(1));
   Td3Agent agent(kStateDim, kActionDim, h, 1);
   fill_random(agent, h.buffer_capacity);
   for (int i = 0; i < 20; ++i) agent.update();
@@ -85,7 +89,11 @@ static void BM_Td3Update(benchmark::State& st) {
   st.counters["GFLOPs"] = benchmark::Counter(n * per_update * 1e-9, benchmark::Counter::kIsRate);
   st.counters["MFLOP_per_update"] = per_update * 1e-6;
 }
-BENCHMARK(BM_Td3Update)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Td3Update)
+    ->Args({64, 100000})
+    ->Args({64, 1000000})
+    ->Args({256, 100000})
+    ->Unit(benchmark::kMicrosecond);
 
 static void BM_Td3TrainingStep(benchmark::State& st) {
   const int hidden = static_cast<int>(st.range(0));

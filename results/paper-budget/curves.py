@@ -2,6 +2,7 @@
 """Learning curves of td3 runs in bench_all documents, in blocks of episodes.
 
     curves.py [--block N] [--step-cap S] DOC.json ...
+    curves.py --table DOC.json ...     one markdown row per run, then the mean per planner
 
 Per run: the greedy result of the selected snapshot, the convergence episode and steps (the
 planner's rule), the curve summary, then per block of N episodes (default 500): mean return,
@@ -33,9 +34,44 @@ def blocks(info, size):
                f"steps {steps}")
 
 
+COLUMNS = ["planner", "I", "seed", "served", "distance (m)", "convergence episode", "convergence steps",
+           "peak episode", "final_drop", "last-quarter cv", "train (s)"]
+
+
+def row(r):
+    info, cv = r["info"], r["info"]["curve"]
+    return [r["planner"], r["gu_count"], r["seed"], f"{r['served_count']}/{r['gu_count']}", r["distance_m"],
+            info["convergence_episode"], info["convergence_steps"], cv["peak_episode"], cv["final_drop"],
+            cv["last_quarter_cv"], info["train_time_s"]]
+
+
+def fmt(v):
+    return f"{v:.3g}" if isinstance(v, float) and abs(v) < 10 else f"{v:.1f}" if isinstance(v, float) else str(v)
+
+
+def table(paths):
+    """One row per td3 run, then per planner the mean of each numeric column (distance over runs
+    that served every GU)."""
+    runs = [r for p in paths for r in json.load(open(p))["runs"] if "learning_curve" in r.get("info", {})]
+    runs.sort(key=lambda r: (r["planner"], r["gu_count"], r["seed"]))
+    print("| " + " | ".join(COLUMNS) + " |")
+    print("|" + "---|" * len(COLUMNS))
+    for r in runs:
+        print("| " + " | ".join(fmt(v) for v in row(r)) + " |")
+    for planner in sorted({r["planner"] for r in runs}):
+        rs = [row(r) for r in runs if r["planner"] == planner]
+        served = [x[4] for x, r in zip(rs, [r for r in runs if r["planner"] == planner]) if r["served_all"]]
+        means = [st.mean(x[k] for x in rs) for k in range(5, len(COLUMNS))]
+        print(f"| {planner} mean | | {len(rs)} runs | {len(served)} served all | "
+              f"{fmt(st.mean(served)) if served else '-'} | " + " | ".join(fmt(float(m)) for m in means) + " |")
+
+
 def main(argv):
     global STEP_CAP
     size = 500
+    if argv[:1] == ["--table"]:
+        table(argv[1:])
+        return 0
     while argv[:1] in (["--block"], ["--step-cap"]):
         if argv[0] == "--block":
             size = int(argv[1])
