@@ -82,3 +82,19 @@ TEST(LearningCurve, LengthsOfAnotherSizeAreRejected) {
       },
       std::invalid_argument);
 }
+
+TEST(LearningCurve, AShorterWindowSeesAFastRiseThatTheBudgetsWindowAveragesAway) {
+  // 8000 episodes that rise over the first 100 and then creep up by 1% to the end: the
+  // budget's window (400) starts after the rise, so its range is the creep alone and its
+  // convergence is late; a 20-episode window sees the rise and converges near episode 100.
+  std::vector<double> r(8000);
+  for (int e = 0; e < 8000; ++e) r[e] = e < 100 ? e / 100.0 : 1.0 + 0.01 * e / 7999.0;
+  const CurveSummary wide = analyze_curve(r, {});
+  const CurveSummary narrow = analyze_curve(r, {}, 20);
+  EXPECT_EQ(wide.window, 400);
+  EXPECT_EQ(narrow.window, 20);
+  EXPECT_GT(wide.convergence_episode, 2000);  // 2571: where the creep comes within 5% of its own range
+  EXPECT_GT(narrow.convergence_episode, 95);
+  EXPECT_LT(narrow.convergence_episode, 130);
+  EXPECT_THROW(analyze_curve(r, {}, -1), std::invalid_argument);
+}

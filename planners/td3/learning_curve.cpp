@@ -36,12 +36,13 @@ std::vector<double> moving_average(const std::vector<double>& ret, int window) {
   return ma;
 }
 
-CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len) {
+CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len, int window) {
   if (!len.empty() && len.size() != ret.size())
     throw std::invalid_argument("analyze_curve: episode lengths and returns differ in size");
+  if (window < 0) throw std::invalid_argument("analyze_curve: window must be >= 0 (0: max(10, episodes / 20))");
   CurveSummary s;
   const int n = static_cast<int>(ret.size());
-  s.window = std::max(10, n / 20);
+  s.window = window > 0 ? window : std::max(10, n / 20);
   if (n < s.window) return s;
   tail_stats(ret, ret.size() - std::max<std::size_t>(1, ret.size() / 4), s);
   const auto ma = moving_average(ret, s.window);
