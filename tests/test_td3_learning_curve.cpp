@@ -97,4 +97,10 @@ TEST(LearningCurve, AShorterWindowSeesAFastRiseThatTheBudgetsWindowAveragesAway)
   EXPECT_GT(narrow.convergence_episode, 95);
   EXPECT_LT(narrow.convergence_episode, 130);
   EXPECT_THROW(analyze_curve(r, {}, -1), std::invalid_argument);
+  // A wider band is reached earlier on the rise: 80% of the range instead of 95%.
+  const CurveSummary loose = analyze_curve(r, {}, 20, 0.2);
+  EXPECT_LT(loose.convergence_episode, narrow.convergence_episode);
+  EXPECT_GT(loose.convergence_episode, 75);
+  EXPECT_THROW(analyze_curve(r, {}, 20, 0.0), std::invalid_argument);
+  EXPECT_THROW(analyze_curve(r, {}, 20, 1.0), std::invalid_argument);
 }

@@ -9,9 +9,6 @@
 namespace uavvlc::td3 {
 namespace {
 
-// Band of the convergence rule: 5% of the range of the moving average over the run.
-constexpr double kBandFraction = 0.05;
-
 // Mean and population std of ret[from..end).
 void tail_stats(const std::vector<double>& ret, std::size_t from, CurveSummary& s) {
   const auto n = static_cast<double>(ret.size() - from);
@@ -36,10 +33,13 @@ std::vector<double> moving_average(const std::vector<double>& ret, int window) {
   return ma;
 }
 
-CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len, int window) {
+CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len, int window,
+                           double band_fraction) {
   if (!len.empty() && len.size() != ret.size())
     throw std::invalid_argument("analyze_curve: episode lengths and returns differ in size");
   if (window < 0) throw std::invalid_argument("analyze_curve: window must be >= 0 (0: max(10, episodes / 20))");
+  if (!(band_fraction > 0.0 && band_fraction < 1.0))
+    throw std::invalid_argument("analyze_curve: band must be in (0, 1) (the planners': 0.05)");
   CurveSummary s;
   const int n = static_cast<int>(ret.size());
   s.window = window > 0 ? window : std::max(10, n / 20);
@@ -50,7 +50,7 @@ CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int
   const auto peak = std::max_element(first, ma.end());
   s.peak_ma = *peak, s.low_ma = *std::min_element(first, ma.end()), s.final_ma = ma.back();
   s.peak_episode = static_cast<int>(peak - ma.begin()) + 1;
-  const double band = kBandFraction * (s.peak_ma - s.low_ma);
+  const double band = band_fraction * (s.peak_ma - s.low_ma);
   s.final_drop = s.peak_ma > s.low_ma ? (s.peak_ma - s.final_ma) / (s.peak_ma - s.low_ma) : 0.0;
   // Rise: the first time the curve reaches its best level (a curve that later falls has
   // still converged there; final_drop says how much of it is lost by the end).

@@ -29,8 +29,10 @@ void to_json(nlohmann::json& j, const CurveSummary& s);
 
 /// Analyses episode returns `ret` and lengths `len` (same size; len may be empty, then the
 /// step counts stay -1) with a moving-average window of `window` episodes (0: the planners'
-/// max(10, episodes / 20)). Throws std::invalid_argument when sizes differ or window < 0.
-CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len, int window = 0);
+/// max(10, episodes / 20)) and a band of `band` times the moving average's range (the planners'
+/// 0.05). Throws std::invalid_argument when sizes differ, window < 0 or band is not in (0, 1).
+CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len, int window = 0,
+                           double band = 0.05);
 
 /// The moving average MA_e = mean of ret[e-w+1..e] (fewer at the start), one value per episode.
 std::vector<double> moving_average(const std::vector<double>& ret, int window);

@@ -296,12 +296,12 @@ PYBIND11_MODULE(_core, m) {
     p->set_params(overrides.is_none() ? json::object() : from_py(overrides));
     return to_py(p->params());
   }, py::arg("name"), py::arg("overrides") = py::none(), "A planner's parameters in force (declared defaults + overrides).");
-  m.def("analyze_curve", [](const std::vector<double>& ret, const std::vector<int>& len, int window) {
-    return to_py(json(td3::analyze_curve(ret, len, window)));
-  }, py::arg("returns"), py::arg("lengths") = std::vector<int>{}, py::arg("window") = 0,
+  m.def("analyze_curve", [](const std::vector<double>& ret, const std::vector<int>& len, int window, double band) {
+    return to_py(json(td3::analyze_curve(ret, len, window, band)));
+  }, py::arg("returns"), py::arg("lengths") = std::vector<int>{}, py::arg("window") = 0, py::arg("band") = 0.05,
         "The td3 planners' learning-curve summary (planners/td3/learning_curve.hpp) of episode returns "
         "(and lengths in slots): convergence_episode, convergence_steps, peak, final_drop, last-quarter cv, ...; "
-        "window = 0 is the planners' moving-average window max(10, episodes / 20)");
+        "window = 0 is the planners' moving-average window max(10, episodes / 20); band: the planners' 0.05 of the range");
   m.def("score_paths", [](const py::object& doc, bool record) { return to_py(score_paths(from_py(doc), record)); },
         py::arg("paths_doc"), py::arg("record_paths") = false, "bench_all score on a uavvlc.paths/1 object.");
   m.attr("PATHS_SCHEMA") = kPathsSchema;

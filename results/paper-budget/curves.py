@@ -2,9 +2,10 @@
 """Learning curves of td3 runs in bench_all documents, in blocks of episodes.
 
     curves.py [--block N] [--step-cap S] DOC.json ...
-    curves.py --table [--window W] DOC.json ...   one markdown row per run, then the mean per planner;
-        --window W adds the convergence episode and steps with a W-episode moving average
-        (uavvlc.analyze_curve, PYTHONPATH=build/python) beside the planner's own (W = episodes / 20)
+    curves.py --table [--window W [--band B]] DOC.json ...   one markdown row per run, then the mean
+        per planner; --window W adds the convergence episode and steps with a W-episode moving
+        average and a band of B (default 0.05) of its range (uavvlc.analyze_curve,
+        PYTHONPATH=build/python) beside the planner's own (W = episodes / 20, B = 0.05)
 
 Per run: the greedy result of the selected snapshot, the convergence episode and steps (the
 planner's rule), the curve summary, then per block of N episodes (default 500): mean return,
@@ -40,7 +41,7 @@ COLUMNS = ["planner", "I", "seed", "served", "distance (m)", "convergence episod
            "peak episode", "final_drop", "last-quarter cv", "train (s)"]
 
 
-def row(r, window):
+def row(r, window, band=0.05):
     info, cv = r["info"], r["info"]["curve"]
     out = [r["planner"], r["gu_count"], r["seed"], f"{r['served_count']}/{r['gu_count']}", r["distance_m"],
            info["convergence_episode"], info["convergence_steps"], cv["peak_episode"], cv["final_drop"],
@@ -48,7 +49,7 @@ def row(r, window):
     if window:
         import uavvlc  # the planners' rule with another window, bound from C++
         lc = info["learning_curve"]
-        c = uavvlc.analyze_curve(lc["episode_return"], lc["episode_length"], window)
+        c = uavvlc.analyze_curve(lc["episode_return"], lc["episode_length"], window, band)
         out[7:7] = [c["convergence_episode"], c["convergence_steps"]]
     return out
 
@@ -57,19 +58,20 @@ def fmt(v):
     return f"{v:.3g}" if isinstance(v, float) and abs(v) < 10 else f"{v:.1f}" if isinstance(v, float) else str(v)
 
 
-def table(paths, window):
+def table(paths, window, band):
     """One row per td3 run, then per planner the mean of each numeric column (distance over runs
     that served every GU)."""
     runs = [r for p in paths for r in json.load(open(p))["runs"] if "learning_curve" in r.get("info", {})]
     runs.sort(key=lambda r: (r["planner"], r["gu_count"], r["seed"]))
-    columns = COLUMNS[:7] + ([f"convergence episode (w={window})", f"steps (w={window})"] if window else []) + COLUMNS[7:]
+    tag = f"w={window}, band {band:g}"
+    columns = COLUMNS[:7] + ([f"convergence episode ({tag})", f"steps ({tag})"] if window else []) + COLUMNS[7:]
     print("| " + " | ".join(columns) + " |")
     print("|" + "---|" * len(columns))
     for r in runs:
-        print("| " + " | ".join(fmt(v) for v in row(r, window)) + " |")
+        print("| " + " | ".join(fmt(v) for v in row(r, window, band)) + " |")
     for planner in sorted({r["planner"] for r in runs}):
         mine = [r for r in runs if r["planner"] == planner]
-        rs = [row(r, window) for r in mine]
+        rs = [row(r, window, band) for r in mine]
         served = [x[4] for x, r in zip(rs, mine) if r["served_all"]]
         means = [st.mean(x[k] for x in rs) for k in range(5, len(columns))]
         print(f"| {planner} mean | | {len(rs)} runs | {len(served)} served all | "
@@ -80,10 +82,12 @@ def main(argv):
     global STEP_CAP
     size = 500
     if argv[:1] == ["--table"]:
-        window = 0
+        window, band = 0, 0.05
         if argv[1:2] == ["--window"]:
             window, argv = int(argv[2]), argv[2:]
-        table(argv[1:], window)
+        if argv[1:2] == ["--band"]:
+            band, argv = float(argv[2]), argv[2:]
+        table(argv[1:], window, band)
         return 0
     while argv[:1] in (["--block"], ["--step-cap"]):
         if argv[0] == "--block":
