@@ -73,8 +73,9 @@ static void BM_FmaPeak(benchmark::State& st) {
 BENCHMARK(BM_FmaPeak)->Unit(benchmark::kMillisecond);
 
 // One TD3 update at batch 256: arg 0 the hidden width, arg 1 the replay buffer's capacity
-// (a full buffer of random transitions: 100,000 as the PyTorch peer, 1,000,000 the td3
-// planners' default, whose gather from 272-592 MB pays for TLB misses).
+// (a full buffer of random transitions: 4096 fits the caches, so it prices the gather from
+// memory; 100,000 as the PyTorch peer; 1,000,000 the td3 planners' default, whose gather
+// from 272-592 MB pays for TLB misses).
 static void BM_Td3Update(benchmark::State& st) {
   const int hidden = static_cast<int>(st.range(0));
   Td3Hyper h = bench_hyper(hidden);
@@ -90,6 +91,7 @@ static void BM_Td3Update(benchmark::State& st) {
   st.counters["MFLOP_per_update"] = per_update * 1e-6;
 }
 BENCHMARK(BM_Td3Update)
+    ->Args({64, 4096})
     ->Args({64, 100000})
     ->Args({64, 1000000})
     ->Args({256, 100000})
