@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 #include "env/rng.hpp"
 #include "planners/td3/gemm.hpp"
@@ -86,8 +87,11 @@ TEST(Td3Gemm, TheMaskZeroesExactlyTheElementsWhoseMaskIsNotPositive) {
 }
 
 TEST(Td3Gemm, TransposeCopiesEveryElementOfNonSquareBlocks) {
-  const MatF W = random_matrix(37, 74, 9);
-  MatF Wt(74, 37);
-  gemm::transpose(37, 74, W.data(), Wt.data());
-  EXPECT_EQ(Wt, W.transpose().eval());
+  // Full vector blocks, partial edge blocks on either side, and single rows or columns.
+  for (auto [rows, cols] : {std::pair{37, 74}, {64, 74}, {256, 256}, {1, 64}, {64, 1}, {2, 256}, {17, 33}, {16, 16}}) {
+    const MatF W = random_matrix(rows, cols, 9);
+    MatF Wt(cols, rows);
+    gemm::transpose(rows, cols, W.data(), Wt.data());
+    EXPECT_EQ(Wt, W.transpose().eval()) << rows << " x " << cols;
+  }
 }

@@ -6,6 +6,7 @@
 //                      and soft targets) at batch 256 with the I = 30 state of the default
 //                      encoding (2 * 30 + 3 + 3 * 3 = 72 floats), hidden 64x64 and 256x256,
 //                      with its FLOP rate (counted from the layer shapes, td3_update_flops).
+//  BM_Transpose        W^T of a layer's weights (rows x cols), made before each backward.
 //  BM_Td3TrainingStep  the realistic sequence: act, environment step, remember, update,
 //                      on the I = 30 scenario (the allocator sees the interleaving).
 //  BM_PheromoneEnvStep one environment slot alone.
@@ -96,6 +97,19 @@ BENCHMARK(BM_Td3Update)
     ->Args({64, 1000000})
     ->Args({256, 100000})
     ->Unit(benchmark::kMicrosecond);
+
+// The transposed copy of a layer's weights (out x in) that the backward pass multiplies by.
+static void BM_Transpose(benchmark::State& st) {
+  const int rows = static_cast<int>(st.range(0)), cols = static_cast<int>(st.range(1));
+  MatF W = MatF::Random(rows, cols), Wt(cols, rows);
+  for (auto _ : st) {
+    gemm::transpose(rows, cols, W.data(), Wt.data());
+    benchmark::DoNotOptimize(Wt.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetBytesProcessed(st.iterations() * 2 * static_cast<std::int64_t>(W.size() * sizeof(float)));
+}
+BENCHMARK(BM_Transpose)->Args({64, 74})->Args({64, 64})->Args({256, 74})->Args({256, 256})->Unit(benchmark::kNanosecond);
 
 static void BM_Td3TrainingStep(benchmark::State& st) {
   const int hidden = static_cast<int>(st.range(0));

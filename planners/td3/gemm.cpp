@@ -137,6 +137,37 @@ void scalar(int m, int n, int k, const Operand& A, const Operand& B, const Outpu
     }
 }
 
+// One butterfly stage of a kWidth x kWidth transpose held in kWidth vectors: rows i and
+// i + H swap their H-lane blocks, so that after the stages H = 1, 2, 4, ... row j holds
+// column j. Moves only: the values are copied, never computed.
+template <int H>
+void butterfly(Vec (&r)[kWidth]) {
+  typedef int Mask __attribute__((vector_size(kWidth * sizeof(int))));
+  Mask lo, hi;
+  for (int l = 0; l < kWidth; ++l) {
+    lo[l] = (l & H) ? kWidth + l - H : l;
+    hi[l] = (l & H) ? kWidth + l : l + H;
+  }
+  for (int i = 0; i < kWidth; ++i) {
+    if (i & H) continue;
+    const Vec a = r[i], b = r[i + H];
+    r[i] = __builtin_shuffle(a, b, lo);
+    r[i + H] = __builtin_shuffle(a, b, hi);
+  }
+}
+
+// dst block = src block^T for a full kWidth x kWidth block (column-major, leading
+// dimensions lds and ldd): kWidth vector loads, log2(kWidth) stages of shuffles, kWidth stores.
+void transpose_block(const float* src, int lds, float* dst, int ldd) {
+  Vec r[kWidth];
+  for (int i = 0; i < kWidth; ++i) r[i] = load(src + static_cast<std::ptrdiff_t>(i) * lds);
+  butterfly<1>(r);
+  butterfly<2>(r);
+  if constexpr (kWidth > 4) butterfly<4>(r);
+  if constexpr (kWidth > 8) butterfly<8>(r);
+  for (int i = 0; i < kWidth; ++i) std::memcpy(dst + static_cast<std::ptrdiff_t>(i) * ldd, &r[i], sizeof r[i]);
+}
+
 }  // namespace
 
 void product(int m, int n, int k, Operand A, Operand B, Output C, Epilogue e) {
@@ -153,9 +184,13 @@ void product(int m, int n, int k, Operand A, Operand B, Output C, Epilogue e) {
 }
 
 void transpose(int rows, int cols, const float* src, float* dst) {
-  constexpr int kBlock = 16;  // a 16 x 16 block: 16 source and 16 destination lines
+  constexpr int kBlock = kWidth;  // a vector-wide square block: kWidth source and kWidth destination lines
   for (int c0 = 0; c0 < cols; c0 += kBlock)
     for (int r0 = 0; r0 < rows; r0 += kBlock) {
+      if (r0 + kBlock <= rows && c0 + kBlock <= cols) {
+        transpose_block(src + static_cast<std::ptrdiff_t>(c0) * rows + r0, rows, dst + static_cast<std::ptrdiff_t>(r0) * cols + c0, cols);
+        continue;
+      }
       const int r1 = r0 + kBlock < rows ? r0 + kBlock : rows, c1 = c0 + kBlock < cols ? c0 + kBlock : cols;
       for (int c = c0; c < c1; ++c)
         for (int r = r0; r < r1; ++r) dst[static_cast<std::ptrdiff_t>(r) * cols + c] = src[static_cast<std::ptrdiff_t>(c) * rows + r];
