@@ -95,3 +95,21 @@ TEST(Td3Gemm, TransposeCopiesEveryElementOfNonSquareBlocks) {
     EXPECT_EQ(Wt, W.transpose().eval()) << rows << " x " << cols;
   }
 }
+
+TEST(Td3Gemm, NarrowOutputsGiveTheSameBitsWhetherColumnsAreSummedTogetherOrAlone) {
+  // m < vector width with A's rows and B's columns contiguous (the output layers' W X):
+  // whole groups of columns share one lane transpose, single columns are summed alone.
+  for (int m : {1, 2, 3})
+    for (int k : {64, 67, 5, 256}) {
+      const MatF A = random_matrix(k, m, 3);  // A^T stored: A's rows contiguous
+      const MatF B = random_matrix(k, 41, 4);
+      gemm::Epilogue e;
+      const VecF bias = VecF::LinSpaced(m, -0.5f, 0.5f);
+      e.bias = bias.data();
+      MatF together(m, 41), alone(m, 41);
+      gemm::product(m, 41, k, {A.data(), k, 1}, {B.data(), 1, k}, {together.data(), 1, m}, e);
+      for (int j = 0; j < 41; ++j)
+        gemm::product(m, 1, k, {A.data(), k, 1}, {B.data() + j * k, 1, k}, {alone.data() + j * m, 1, m}, e);
+      EXPECT_EQ(together, alone) << m << " x 41 x " << k;
+    }
+}

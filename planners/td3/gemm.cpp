@@ -108,35 +108,6 @@ void by_rows(int m, int n, int k, const Operand& A, const Operand& B, const Outp
   }
 }
 
-// A's rows and B's columns contiguous: one vector dot product per element, lanes
-// summed in order (for the narrow output layers, m < kWidth).
-void by_dots(int m, int n, int k, const Operand& A, const Operand& B, const Output& C, const Epilogue& e) {
-  for (int j = 0; j < n; ++j) {
-    const float* b = B.data + j * B.col_stride;
-    for (int i = 0; i < m; ++i) {
-      const float* a = A.data + i * A.row_stride;
-      Vec acc{};
-      int p = 0;
-      for (; p + kWidth <= k; p += kWidth) acc += load(a + p) * load(b + p);
-      float s = 0.0f;
-      for (int l = 0; l < kWidth; ++l) s += acc[l];
-      for (; p < k; ++p) s += a[p] * b[p];
-      const std::ptrdiff_t at = i * C.row_stride + j * C.col_stride;
-      C.data[at] = finish(s, i, at, e);
-    }
-  }
-}
-
-void scalar(int m, int n, int k, const Operand& A, const Operand& B, const Output& C, const Epilogue& e) {
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < m; ++i) {
-      float s = 0.0f;
-      for (int p = 0; p < k; ++p) s += A.data[i * A.row_stride + p * A.col_stride] * B.data[p * B.row_stride + j * B.col_stride];
-      const std::ptrdiff_t at = i * C.row_stride + j * C.col_stride;
-      C.data[at] = finish(s, i, at, e);
-    }
-}
-
 // One butterfly stage of a kWidth x kWidth transpose held in kWidth vectors: rows i and
 // i + H swap their H-lane blocks, so that after the stages H = 1, 2, 4, ... row j holds
 // column j. Moves only: the values are copied, never computed.
@@ -156,16 +127,77 @@ void butterfly(Vec (&r)[kWidth]) {
   }
 }
 
-// dst block = src block^T for a full kWidth x kWidth block (column-major, leading
-// dimensions lds and ldd): kWidth vector loads, log2(kWidth) stages of shuffles, kWidth stores.
-void transpose_block(const float* src, int lds, float* dst, int ldd) {
-  Vec r[kWidth];
-  for (int i = 0; i < kWidth; ++i) r[i] = load(src + static_cast<std::ptrdiff_t>(i) * lds);
+// r[i][j] <- r[j][i]: log2(kWidth) stages of shuffles.
+void transpose_registers(Vec (&r)[kWidth]) {
   butterfly<1>(r);
   butterfly<2>(r);
   if constexpr (kWidth > 4) butterfly<4>(r);
   if constexpr (kWidth > 8) butterfly<8>(r);
+}
+
+// dst block = src block^T for a full kWidth x kWidth block (column-major, leading
+// dimensions lds and ldd): kWidth vector loads, the register transpose, kWidth stores.
+void transpose_block(const float* src, int lds, float* dst, int ldd) {
+  Vec r[kWidth];
+  for (int i = 0; i < kWidth; ++i) r[i] = load(src + static_cast<std::ptrdiff_t>(i) * lds);
+  transpose_registers(r);
   for (int i = 0; i < kWidth; ++i) std::memcpy(dst + static_cast<std::ptrdiff_t>(i) * ldd, &r[i], sizeof r[i]);
+}
+
+// A's rows and B's columns contiguous: one vector dot product per element, lanes
+// summed in order (for the narrow output layers, m < kWidth). The lane sums of kWidth
+// columns are made at once: their accumulators are transposed, so that adding the
+// vectors in order adds each element's lanes in the same order as one at a time.
+void dot_element(int i, int j, int k, const Operand& A, const Operand& B, const Output& C, const Epilogue& e) {
+  const float* a = A.data + i * A.row_stride;
+  const float* b = B.data + j * B.col_stride;
+  Vec acc{};
+  int p = 0;
+  for (; p + kWidth <= k; p += kWidth) acc += load(a + p) * load(b + p);
+  float s = 0.0f;
+  for (int l = 0; l < kWidth; ++l) s += acc[l];
+  for (; p < k; ++p) s += a[p] * b[p];
+  const std::ptrdiff_t at = i * C.row_stride + j * C.col_stride;
+  C.data[at] = finish(s, i, at, e);
+}
+
+void dot_columns(int i, int j0, int k, const Operand& A, const Operand& B, const Output& C, const Epilogue& e) {
+  const float* a = A.data + i * A.row_stride;
+  const int body = k - k % kWidth;
+  Vec acc[kWidth];
+  for (int c = 0; c < kWidth; ++c) {
+    const float* b = B.data + (j0 + c) * B.col_stride;
+    acc[c] = Vec{};
+    for (int p = 0; p < body; p += kWidth) acc[c] += load(a + p) * load(b + p);
+  }
+  transpose_registers(acc);
+  Vec sums{};
+  for (int l = 0; l < kWidth; ++l) sums += acc[l];
+  for (int c = 0; c < kWidth; ++c) {
+    const float* b = B.data + (j0 + c) * B.col_stride;
+    float s = sums[c];
+    for (int p = body; p < k; ++p) s += a[p] * b[p];
+    const std::ptrdiff_t at = i * C.row_stride + (j0 + c) * C.col_stride;
+    C.data[at] = finish(s, i, at, e);
+  }
+}
+
+void by_dots(int m, int n, int k, const Operand& A, const Operand& B, const Output& C, const Epilogue& e) {
+  for (int i = 0; i < m; ++i) {
+    int j = 0;
+    for (; j + kWidth <= n; j += kWidth) dot_columns(i, j, k, A, B, C, e);
+    for (; j < n; ++j) dot_element(i, j, k, A, B, C, e);
+  }
+}
+
+void scalar(int m, int n, int k, const Operand& A, const Operand& B, const Output& C, const Epilogue& e) {
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) {
+      float s = 0.0f;
+      for (int p = 0; p < k; ++p) s += A.data[i * A.row_stride + p * A.col_stride] * B.data[p * B.row_stride + j * B.col_stride];
+      const std::ptrdiff_t at = i * C.row_stride + j * C.col_stride;
+      C.data[at] = finish(s, i, at, e);
+    }
 }
 
 }  // namespace
