@@ -11,6 +11,11 @@ best-snapshot selection). Writes its greedy roll-outs as a paths file for
 
 The paths file is rewritten after every run, and runs already in it are skipped (--resume is
 the default), so an interrupted sweep loses at most the run in progress.
+
+    PYTHONPATH=build/python /usr/bin/python3 tools/td3_torch.py updates --state-dim 72 --hidden 256
+
+times the same update on a full buffer of random transitions (micro_bench's BM_Td3Update in
+PyTorch) and prints updates_per_s; `compare` joins C++ and torch runs (see compare()).
 Exit codes: 0 done, 2 bad input, 130 interrupted.
 """
 import argparse
@@ -385,10 +390,46 @@ def compare(argv):
     return 0
 
 
+def time_updates(argv):
+    """Updates per second of Td3.update at the td3 planner's defaults (but for --hidden and
+    --buffer) on a full buffer of standard-normal transitions, one torch thread."""
+    ap = argparse.ArgumentParser(prog="td3_torch.py updates", description=time_updates.__doc__)
+    ap.add_argument("--state-dim", type=int, default=72, help="state floats (default 72: I = 30, default encoding)")
+    ap.add_argument("--hidden", type=int, default=64, help="width of both hidden layers (default 64)")
+    ap.add_argument("--buffer", type=int, default=100000, help="transitions in the buffer (default 100000)")
+    ap.add_argument("--seconds", type=float, default=8.0, help="timed CPU seconds (default 8)")
+    a = ap.parse_args(argv)
+    for name, v, lo, hi in (("--state-dim", a.state_dim, 1, 4096), ("--hidden", a.hidden, 1, 4096),
+                            ("--buffer", a.buffer, 256, 10000000)):
+        if not lo <= v <= hi:
+            ap.error(f"{name} {v}: must be in [{lo}, {hi}]")
+    if not 0 < a.seconds <= 3600:
+        ap.error(f"--seconds {a.seconds}: must be in (0, 3600]")
+    torch.set_num_threads(1)
+    p = uavvlc.planner_params("td3", {"hidden": f"{a.hidden},{a.hidden}", "buffer_capacity": a.buffer})
+    agent, rng = Td3(a.state_dim, 2, p), np.random.default_rng(7)
+    for x in (agent.S, agent.A, agent.R, agent.S2):
+        x[:] = rng.standard_normal(x.shape, dtype=np.float32)
+    agent.ND[:] = 1.0
+    agent.size = a.buffer
+    for _ in range(20):
+        agent.update(rng)
+    n, t0 = 0, time.process_time()
+    while time.process_time() - t0 < a.seconds:
+        agent.update(rng)
+        n += 1
+    rate = n / (time.process_time() - t0)
+    print(f"updates_per_s={rate:.1f} ms_per_update={1000.0 / rate:.3f} hidden={a.hidden}x{a.hidden} "
+          f"state_dim={a.state_dim} batch={p['batch']} buffer={a.buffer} torch_threads=1")
+    return 0
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["compare"]:
         return compare(argv[1:])
+    if argv[:1] == ["updates"]:
+        return time_updates(argv[1:])
     a, gus, overrides = parse_args(argv)
     torch.set_num_threads(a.threads)
     log = None if a.quiet else (lambda m: print(m, file=sys.stderr, flush=True))

@@ -70,3 +70,13 @@ def test_the_exploration_std_follows_the_planners_schedule_and_floor():
     assert tool.exploration_sigma(p, 5000) == 0.1  # 0.999^5000 = 0.0067 is below the floor
     q = uavvlc.planner_params("td3", {"expl_schedule": "budget", "episodes": 800})
     assert tool.exploration_sigma(q, 100) == pytest.approx(0.999 ** 1000)
+
+
+def test_the_update_timer_reports_a_rate_and_refuses_bad_sizes():
+    r = run([sys.executable, TOOL, "updates", "--state-dim", "5", "--hidden", "8", "--buffer", "512", "--seconds", "0.2"],
+            env=dict(os.environ))
+    assert r.returncode == 0, r.stderr
+    fields = dict(kv.split("=") for kv in r.stdout.split())
+    assert float(fields["updates_per_s"]) > 0 and fields["hidden"] == "8x8" and fields["batch"] == "256"
+    r = run([sys.executable, TOOL, "updates", "--buffer", "10"], env=dict(os.environ))
+    assert r.returncode == 2 and "--buffer 10" in r.stderr and "[256, 10000000]" in r.stderr
