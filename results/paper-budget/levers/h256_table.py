@@ -31,7 +31,10 @@ def main():
             base[k] = r
     for f in sorted(glob.glob(os.path.join(HERE, "hidden256_s10", "s*.json"))):
         for k, r in runs(f).items():
-            (big.__setitem__(k[1:], r) if k[0] == "td3" else base.__setitem__(k, r))
+            if k[0] == "td3":
+                big[k[1:]] = r
+            else:
+                base[k] = r
     small = {}
     for f in ["../../td3_torch/td3_cpp_e300.json", "../../td3_torch/td3_cpp_e300_I20_s10.json"] + sorted(
             glob.glob(os.path.join(HERE, "hidden256_s10", "td3_64_s*.json"))):
