@@ -1,6 +1,7 @@
 #include "planners/td3/gemm.hpp"
 
 #include <cstring>
+#include <utility>
 
 namespace uavvlc::td3::gemm {
 namespace {
@@ -108,23 +109,26 @@ void by_rows(int m, int n, int k, const Operand& A, const Operand& B, const Outp
   }
 }
 
-// One butterfly stage of a kWidth x kWidth transpose held in kWidth vectors: rows i and
-// i + H swap their H-lane blocks, so that after the stages H = 1, 2, 4, ... row j holds
-// column j. Moves only: the values are copied, never computed.
-template <int H>
-void butterfly(Vec (&r)[kWidth]) {
-  typedef int Mask __attribute__((vector_size(kWidth * sizeof(int))));
-  Mask lo, hi;
-  for (int l = 0; l < kWidth; ++l) {
-    lo[l] = (l & H) ? kWidth + l - H : l;
-    hi[l] = (l & H) ? kWidth + l : l + H;
-  }
+// Lane l of the two halves of one butterfly stage: rows i and i + H swap their H-lane
+// blocks, so that after the stages H = 1, 2, 4, ... row j holds column j. Lanes of b are
+// numbered kWidth + l, as __builtin_shufflevector (GCC >= 12 and Clang) counts them.
+constexpr int lane_lo(int H, int l) { return (l & H) ? kWidth + l - H : l; }
+constexpr int lane_hi(int H, int l) { return (l & H) ? kWidth + l : l + H; }
+
+template <int H, int... L>
+void butterfly(Vec (&r)[kWidth], std::integer_sequence<int, L...>) {
   for (int i = 0; i < kWidth; ++i) {
     if (i & H) continue;
     const Vec a = r[i], b = r[i + H];
-    r[i] = __builtin_shuffle(a, b, lo);
-    r[i + H] = __builtin_shuffle(a, b, hi);
+    r[i] = __builtin_shufflevector(a, b, lane_lo(H, L)...);
+    r[i + H] = __builtin_shufflevector(a, b, lane_hi(H, L)...);
   }
+}
+
+// One stage of the register transpose. Moves only: the values are copied, never computed.
+template <int H>
+void butterfly(Vec (&r)[kWidth]) {
+  butterfly<H>(r, std::make_integer_sequence<int, kWidth>{});
 }
 
 // r[i][j] <- r[j][i]: log2(kWidth) stages of shuffles.
