@@ -1,5 +1,7 @@
 // The td3 planners end to end on small budgets: the path starts at the start, the
 // replay agrees with what the planner reports, same seed same path, bad params named.
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -39,6 +41,9 @@ TEST(Td3Planner, ReplayAgreesAndSameSeedSamePath) {
     EXPECT_EQ(lc.at("episode").front().get<int>(), 1);
     EXPECT_EQ(lc.at("episode").back().get<int>(), 12);
     EXPECT_EQ(lc.at("greedy_eval").size(), 3u);
+    ASSERT_EQ(lc.at("q_mean").size(), 12u) << name;  // one mean Q1 per episode, 0 before the first update
+    EXPECT_NE(lc.at("q_mean").back().get<double>(), 0.0) << name;
+    EXPECT_TRUE(std::isfinite(lc.at("q_mean").back().get<double>())) << name;
     EXPECT_GT(a.info.at("updates").get<int>(), 0);
     EXPECT_GE(a.info.at("train_time_s").get<double>(), 0.0);
     EXPECT_TRUE(a.info.contains("convergence_episode"));

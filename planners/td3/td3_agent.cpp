@@ -128,6 +128,7 @@ void Td3Agent::critic_step() {
   for (auto [net, ws, opt] : {std::tuple{&critic1_, &ws_critic1_, &critic1_optimizer_},
                               std::tuple{&critic2_, &ws_critic2_, &critic2_optimizer_}}) {
     const MatF& current_Q = net->forward(*ws);
+    if (net == &critic1_) last_q_mean_ = current_Q.mean();
     dLoss_dQ_ = current_Q - target_Q_;
     loss += dLoss_dQ_.squaredNorm() * inv_B;
     dLoss_dQ_ *= 2.0f * inv_B;

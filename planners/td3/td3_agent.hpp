@@ -60,6 +60,9 @@ class Td3Agent {
 
   std::int64_t updates() const { return updates_; }
   float last_critic_loss() const { return last_critic_loss_; }
+  // Mean of Q1(s, a) over the last critic step's batch, before the step: a critic that
+  // overestimates shows Q above the returns the policy can reach.
+  float last_q_mean() const { return last_q_mean_; }
   ReplayBuffer& buffer() { return replay_; }
   Mlp& actor() { return actor_; }
   Mlp& critic1() { return critic1_; }
@@ -80,6 +83,7 @@ class Td3Agent {
   std::uint64_t seed_;
   std::int64_t updates_ = 0;
   float last_critic_loss_ = 0.0f;
+  float last_q_mean_ = 0.0f;
   Mlp actor_, actor_target_, critic1_, critic1_target_, critic2_, critic2_target_;
   Adam actor_optimizer_, critic1_optimizer_, critic2_optimizer_;
   ReplayBuffer replay_;

@@ -142,9 +142,9 @@ bool better(const Rollout& a, const Rollout& b) {
   return a.distance_m < b.distance_m;
 }
 
-// What one training episode yields: its return and its critics' mean loss.
+// What one training episode yields: its return, its critics' mean loss and mean Q1.
 struct EpisodeStats {
-  double ret = 0.0, critic_loss_sum = 0.0;
+  double ret = 0.0, critic_loss_sum = 0.0, q_sum = 0.0;
   int updates = 0;
 };
 
@@ -154,6 +154,7 @@ struct LearningCurve {
                  episode_length = nlohmann::json::array(), served = nlohmann::json::array(),
                  greedy_eval = nlohmann::json::array();
   nlohmann::json critic_loss = nlohmann::json::array();  // per-episode mean: diverging critics show here
+  nlohmann::json q_mean = nlohmann::json::array();       // per-episode mean of Q1 over the batches: overestimation shows here
   std::vector<double> returns;
   std::vector<int> lengths;
   int first_served_all = -1;
@@ -166,6 +167,7 @@ struct LearningCurve {
     episode_length.push_back(length);
     served.push_back(served_count);
     critic_loss.push_back(st.updates > 0 ? st.critic_loss_sum / st.updates : 0.0);
+    q_mean.push_back(st.updates > 0 ? st.q_sum / st.updates : 0.0);
   }
   void add_eval(int ep, const Rollout& r) {
     greedy_eval.push_back({{"episode", ep}, {"distance_m", r.distance_m}, {"served", r.served}, {"complete", r.complete}});
@@ -376,6 +378,7 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
     for (int k = 0; k < o_.updates_per_step && agent.ready(); ++k) {
       agent.update();
       st.critic_loss_sum += agent.last_critic_loss();
+      st.q_sum += agent.last_q_mean();
       ++st.updates;
     }
     st.ret += step.reward;
@@ -459,6 +462,7 @@ nlohmann::json Td3Planner::info_json(const LearningCurve& curve, Td3Agent& agent
         {"episode_length", curve.episode_length},
         {"served", curve.served},
         {"critic_loss", curve.critic_loss},
+        {"q_mean", curve.q_mean},
         {"eval_every", o_.eval_every},
         {"greedy_eval", curve.greedy_eval}}},
   };

@@ -9,7 +9,8 @@
 
 Per run: the greedy result of the selected snapshot, the convergence episode and steps (the
 planner's rule), the curve summary, then per block of N episodes (default 500): mean return,
-mean episode length (slots), share of episodes cut at the slot cap S (default 300, the planners' step_cap), mean critic loss, the share
+mean episode length (slots), share of episodes cut at the slot cap S (default 300, the planners' step_cap), mean critic loss, mean Q1 over the update batches (q_mean; documents from before it
+have none: nan), the share
 of greedy evaluations that served every GU and the best of their distances, and the cumulative
 environment steps (time slots) at the block's end.
 """
@@ -28,11 +29,12 @@ def blocks(info, size):
     for b in range(0, n, size):
         ret, length = c["episode_return"][b:b + size], c["episode_length"][b:b + size]
         loss = c.get("critic_loss", [float("nan")] * n)[b:b + size]
+        q = c.get("q_mean", [float("nan")] * n)[b:b + size]
         steps += sum(length)
         ev = [e for e in c["greedy_eval"] if b < e["episode"] <= b + size]
         done = [e["distance_m"] for e in ev if e["complete"]]
         yield (f"  ep {b + 1:5d}-{b + len(ret):5d}: return {st.mean(ret):7.3f}  length {st.mean(length):6.1f}  "
-               f"capped {sum(1 for x in length if x >= cap) / len(length):4.2f}  critic {st.mean(loss):9.4g}  "
+               f"capped {sum(1 for x in length if x >= cap) / len(length):4.2f}  critic {st.mean(loss):9.4g}  Q {st.mean(q):7.3f}  "
                f"greedy served-all {len(done) / max(1, len(ev)):4.2f}  best {min(done) if done else float('nan'):6.1f} m  "
                f"steps {steps}")
 
