@@ -111,6 +111,25 @@ TEST(Td3Mlp, SoftUpdateMovesTargetByTau) {
   EXPECT_TRUE(dst.W()[1].isApprox(0.25f * src.W()[1] + 0.75f * before));
 }
 
+// Gradients set by hand: dW0 = 3 everywhere (6 entries), dW1 = 4 (3), db = 0: norm sqrt(54 + 48).
+TEST(Td3Mlp, ClipGradientNormScalesOnlyAboveTheLimit) {
+  Mlp net({2, 3, 1}, OutputActivation::identity, 1);
+  const auto set = [&net] {
+    net.dW()[0].setConstant(3.0f);
+    net.dW()[1].setConstant(4.0f);
+    for (auto& b : net.db()) b.setZero();
+  };
+  const double norm = std::sqrt(54.0 + 48.0);
+  set();
+  EXPECT_NEAR(net.clip_gradient_norm(0.0), norm, 1e-9);  // 0: measure only
+  EXPECT_EQ(net.dW()[0](0, 0), 3.0f);
+  EXPECT_NEAR(net.clip_gradient_norm(100.0), norm, 1e-9);  // below the limit: unchanged
+  EXPECT_EQ(net.dW()[1](0, 0), 4.0f);
+  EXPECT_NEAR(net.clip_gradient_norm(2.0), norm, 1e-9);
+  EXPECT_NEAR(net.clip_gradient_norm(0.0), 2.0, 1e-5);  // the whole gradient scaled to norm 2 ...
+  EXPECT_NEAR(net.dW()[0](0, 0) / net.dW()[1](0, 0), 0.75, 1e-6);  // ... keeping its direction
+}
+
 TEST(Td3Mlp, InputGradientRowsFromAnOffsetAreTheBitsOfTheFullGradient) {
   // The actor step asks only for the action rows of the critic's input gradient.
   Mlp net({74, 64, 64, 1}, OutputActivation::identity, 5);

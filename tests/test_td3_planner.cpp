@@ -127,7 +127,7 @@ TEST(Td3Planner, PaperEncodingAndDefaultEncodingPlan) {
   }
 }
 
-TEST(Td3Planner, UpdatesPerStepAndNStepAreLeversThatChangeTraining) {
+TEST(Td3Planner, UpdatesPerStepNStepAndGradClipAreLeversThatChangeTraining) {
   const Channel ch(preset("paper-calibrated"));
   const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
   auto run = [&](const nlohmann::json& extra) {
@@ -138,7 +138,7 @@ TEST(Td3Planner, UpdatesPerStepAndNStepAreLeversThatChangeTraining) {
     return p->solve(sc, 7, TerminationCondition());
   };
   const auto base = run(nlohmann::json::object());
-  const auto explicit_defaults = run({{"updates_per_step", 1}, {"n_step", 1}});
+  const auto explicit_defaults = run({{"updates_per_step", 1}, {"n_step", 1}, {"grad_clip", 0}});
   EXPECT_EQ(base.path, explicit_defaults.path);
   EXPECT_EQ(base.info.at("learning_curve"), explicit_defaults.info.at("learning_curve"));
   // Twice the updates after the same warm-up: the learning_starts transitions never update.
@@ -151,6 +151,14 @@ TEST(Td3Planner, UpdatesPerStepAndNStepAreLeversThatChangeTraining) {
   const auto n3 = run({{"n_step", 3}});
   EXPECT_NE(n3.info.at("learning_curve").at("critic_loss"), base.info.at("learning_curve").at("critic_loss"));
   EXPECT_EQ(n3.path.front(), sc.start);
+  // A limit far below the measured gradient norms clips every step and changes training;
+  // the norms recorded are those before clipping, so the first update's is the same.
+  const auto& norms = base.info.at("learning_curve").at("critic_grad_norm");
+  const auto clipped = run({{"grad_clip", 1e-6}});
+  const auto& cnorms = clipped.info.at("learning_curve").at("critic_grad_norm");
+  EXPECT_NE(clipped.info.at("learning_curve").at("critic_loss"), base.info.at("learning_curve").at("critic_loss"));
+  ASSERT_EQ(cnorms.size(), norms.size());
+  EXPECT_GT(norms.back().get<double>(), 1e-6);
 }
 
 TEST(Td3Planner, BadParametersAreNamed) {

@@ -115,6 +115,20 @@ void Mlp::backward(MlpWorkspace& ws, const MatF& dout, ParamGrad params, InputGr
   }
 }
 
+double Mlp::clip_gradient_norm(double max_norm) {
+  double sq = 0.0;
+  for (int k = 0; k < layers(); ++k) sq += static_cast<double>(dW_[k].squaredNorm()) + db_[k].squaredNorm();
+  const double norm = std::sqrt(sq);
+  if (max_norm > 0.0 && norm > max_norm) {
+    const auto scale = static_cast<float>(max_norm / (norm + 1e-6));  // PyTorch's 1e-6
+    for (int k = 0; k < layers(); ++k) {
+      dW_[k] *= scale;
+      db_[k] *= scale;
+    }
+  }
+  return norm;
+}
+
 void Mlp::soft_update_into(Mlp& target, float tau) const {
   for (int k = 0; k < layers(); ++k) {
     target.W_[k] = tau * W_[k] + (1.0f - tau) * target.W_[k];

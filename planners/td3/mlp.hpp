@@ -56,6 +56,10 @@ class Mlp {
   // `input_rows_from` on (rounded down to one vector; the rows above are left as they were).
   void backward(MlpWorkspace& ws, const MatF& dout, ParamGrad params, InputGrad input, int input_rows_from = 0);
 
+  // Scales dW, db so that their joint L2 norm is at most max_norm (PyTorch's
+  // clip_grad_norm_; max_norm <= 0: unchanged). Returns the norm before clipping.
+  double clip_gradient_norm(double max_norm);
+
   // target <- tau * this + (1 - tau) * target (TD3's soft target update).
   void soft_update_into(Mlp& target, float tau) const;
 

@@ -133,6 +133,8 @@ void Td3Agent::critic_step() {
     loss += dLoss_dQ_.squaredNorm() * inv_B;
     dLoss_dQ_ *= 2.0f * inv_B;
     net->backward(*ws, dLoss_dQ_, ParamGrad::write, InputGrad::skip);
+    const double norm = net->clip_gradient_norm(h_.grad_clip);
+    if (net == &critic1_) last_critic_grad_norm_ = static_cast<float>(norm);
     opt->step(*net);
   }
   last_critic_loss_ = loss;
@@ -149,6 +151,7 @@ void Td3Agent::actor_step() {
   critic1_.backward(ws_critic1_, dLoss_dQ_, ParamGrad::skip, InputGrad::write, state_dim_);
   dLoss_daction_ = ws_critic1_.input_grad.bottomRows(action_dim_);
   actor_.backward(ws_actor_, dLoss_daction_, ParamGrad::write, InputGrad::skip);
+  if (h_.grad_clip > 0.0f) actor_.clip_gradient_norm(h_.grad_clip);
   actor_optimizer_.step(actor_);
 }
 

@@ -23,6 +23,7 @@ struct Td3Hyper {
   float noise_clip = 0.5f;         // ... clipped to +-0.5
   int policy_delay = 2;            // actor and targets every 2 critic updates
   int learning_starts = 2000;      // R_th: update only once |R| > R_th
+  float grad_clip = 0.0f;          // max L2 norm of each net's gradient per step (0: none, the authors' TD3)
   int buffer_capacity = 1000000;  // transitions kept (ring), the authors' 1e6; pages fill as it does (592 MB full at I = 30)
 };
 
@@ -63,6 +64,8 @@ class Td3Agent {
   // Mean of Q1(s, a) over the last critic step's batch, before the step: a critic that
   // overestimates shows Q above the returns the policy can reach.
   float last_q_mean() const { return last_q_mean_; }
+  // L2 norm of critic 1's gradient in the last critic step, before any clipping (grad_clip).
+  float last_critic_grad_norm() const { return last_critic_grad_norm_; }
   ReplayBuffer& buffer() { return replay_; }
   Mlp& actor() { return actor_; }
   Mlp& critic1() { return critic1_; }
@@ -84,6 +87,7 @@ class Td3Agent {
   std::int64_t updates_ = 0;
   float last_critic_loss_ = 0.0f;
   float last_q_mean_ = 0.0f;
+  float last_critic_grad_norm_ = 0.0f;
   Mlp actor_, actor_target_, critic1_, critic1_target_, critic2_, critic2_target_;
   Adam actor_optimizer_, critic1_optimizer_, critic2_optimizer_;
   ReplayBuffer replay_;

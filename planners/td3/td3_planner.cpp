@@ -61,7 +61,7 @@ struct Td3Options {
       buffer_capacity = Td3Hyper{}.buffer_capacity, policy_delay = Td3Hyper{}.policy_delay;
   // Stored as double (the JSON config records these values); Td3Hyper holds them as float.
   double lr = Td3Hyper{}.lr, gamma = Td3Hyper{}.gamma, tau = Td3Hyper{}.tau,
-         policy_noise = Td3Hyper{}.policy_noise, noise_clip = Td3Hyper{}.noise_clip;
+         policy_noise = Td3Hyper{}.policy_noise, noise_clip = Td3Hyper{}.noise_clip, grad_clip = Td3Hyper{}.grad_clip;
   HeadingNoise heading_noise = HeadingNoise::clip;
   double random_start = 0.5;
   int updates_per_step = 1, n_step = 1;  // levers (docs/td3.md): 1 and 1 are the authors' TD3
@@ -142,9 +142,10 @@ bool better(const Rollout& a, const Rollout& b) {
   return a.distance_m < b.distance_m;
 }
 
-// What one training episode yields: its return, its critics' mean loss and mean Q1.
+// What one training episode yields: its return, its critics' mean loss, mean Q1 and
+// critic 1's mean gradient norm.
 struct EpisodeStats {
-  double ret = 0.0, critic_loss_sum = 0.0, q_sum = 0.0;
+  double ret = 0.0, critic_loss_sum = 0.0, q_sum = 0.0, grad_norm_sum = 0.0;
   int updates = 0;
 };
 
@@ -155,6 +156,7 @@ struct LearningCurve {
                  greedy_eval = nlohmann::json::array();
   nlohmann::json critic_loss = nlohmann::json::array();  // per-episode mean: diverging critics show here
   nlohmann::json q_mean = nlohmann::json::array();       // per-episode mean of Q1 over the batches: overestimation shows here
+  nlohmann::json critic_grad_norm = nlohmann::json::array();  // per-episode mean, before clipping: scale of grad_clip
   std::vector<double> returns;
   std::vector<int> lengths;
   int first_served_all = -1;
@@ -168,6 +170,7 @@ struct LearningCurve {
     served.push_back(served_count);
     critic_loss.push_back(st.updates > 0 ? st.critic_loss_sum / st.updates : 0.0);
     q_mean.push_back(st.updates > 0 ? st.q_sum / st.updates : 0.0);
+    critic_grad_norm.push_back(st.updates > 0 ? st.grad_norm_sum / st.updates : 0.0);
   }
   void add_eval(int ep, const Rollout& r) {
     greedy_eval.push_back({{"episode", ep}, {"distance_m", r.distance_m}, {"served", r.served}, {"complete", r.complete}});
@@ -283,6 +286,9 @@ void Td3Planner::declare_all() {
   declare_param("policy_noise", o_.policy_noise, {0, 10}, "target policy smoothing std");
   declare_param("noise_clip", o_.noise_clip, {0, 10}, "target policy smoothing clip");
   declare_param("policy_delay", o_.policy_delay, {1, 1000}, "critic updates per actor / target update");
+  declare_param("grad_clip", o_.grad_clip, {0, 1e9},
+                "max L2 norm of each network's gradient per step, clip_grad_norm_ (lever, docs/td3.md; 0 = none, "
+                "TD3's authors)");
   declare_param("heading_noise", o_.heading_noise, {{"clip", HeadingNoise::clip}, {"wrap", HeadingNoise::wrap}},
                 "action = angle only: noise on the heading a_0 is clipped to [-1, 1] like the speed (TD3), or "
                 "wrapped around the circle (measured: explores less far); the vector action always clips");
@@ -312,6 +318,7 @@ Td3Hyper Td3Planner::hyper() const {
   h.policy_noise = static_cast<float>(o_.policy_noise);
   h.noise_clip = static_cast<float>(o_.noise_clip);
   h.policy_delay = o_.policy_delay;
+  h.grad_clip = static_cast<float>(o_.grad_clip);
   return h;
 }
 
@@ -379,6 +386,7 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
       agent.update();
       st.critic_loss_sum += agent.last_critic_loss();
       st.q_sum += agent.last_q_mean();
+      st.grad_norm_sum += agent.last_critic_grad_norm();
       ++st.updates;
     }
     st.ret += step.reward;
@@ -463,6 +471,7 @@ nlohmann::json Td3Planner::info_json(const LearningCurve& curve, Td3Agent& agent
         {"served", curve.served},
         {"critic_loss", curve.critic_loss},
         {"q_mean", curve.q_mean},
+        {"critic_grad_norm", curve.critic_grad_norm},
         {"eval_every", o_.eval_every},
         {"greedy_eval", curve.greedy_eval}}},
   };
