@@ -76,6 +76,42 @@ TEST(Td3Env, ApproachingInsideTheReceptionAnnulusEarnsRhoPerMetre) {
   EXPECT_NEAR(plain.zeta(), -0.02, 1e-12);
 }
 
+// To and fro across the reception radius (22.52 m): from 23.5 m in to 21.5 m, then out again.
+// Eq. (13) as printed pays each step in (+rho * 2) and not the step out; the clamped form
+// pays the step in only for the part inside the annulus and takes it back on the way out.
+TEST(Td3Env, PrintedKappaConPaysALoopAcrossTheReceptionRadiusAndTheClampedFormDoesNot) {
+  Scenario sc = two_gus();
+  sc.start = {50 + 18 - 23.5, 50};  // 23.5 m west of GU 0
+  PheromoneReward rw;
+  rw.kappa_dis = 0.0;
+  for (const bool clamped : {false, true}) {
+    rw.con_clamped = clamped;
+    PheromoneEnv env(sc, rw, 100);
+    VecF s, s2;
+    env.reset(s);
+    for (int k = 0; k < 10; ++k) {
+      env.step(action(2 * M_PI, 1.0), s2);  // east, 2 m closer
+      env.step(action(M_PI, 1.0), s2);      // west, back to 23.5 m
+    }
+    const double in_part = sc.reception_radius_m - 21.5;
+    if (clamped) {
+      EXPECT_NEAR(env.zeta(), 0.0, 1e-9);
+    } else {
+      EXPECT_NEAR(env.zeta(), 10 * 0.1 * 2.0, 1e-9);  // 2 m paid per loop, never given back
+      EXPECT_GT(10 * 0.1 * 2.0, 10 * 0.1 * in_part);
+    }
+  }
+  // Inside the annulus both forms pay rho per metre, towards and away alike.
+  rw.con_clamped = true;
+  PheromoneEnv env(sc, rw, 100);
+  VecF s, s2;
+  env.reset(s);
+  env.step(action(2 * M_PI, 1.0), s2);  // 23.5 -> 21.5: only the 1.02 m inside count
+  EXPECT_NEAR(env.zeta(), 0.1 * (sc.reception_radius_m - 21.5), 1e-9);
+  env.step(action(2 * M_PI, 1.0), s2);  // 21.5 -> 19.5
+  EXPECT_NEAR(env.zeta(), 0.1 * (sc.reception_radius_m - 19.5), 1e-9);
+}
+
 TEST(Td3Env, ServingAddsKappaCovAndCompletionAddsRdis) {
   Scenario sc = two_gus();
   sc.gus = {{50 + 14.5, 50}};  // one GU, 14.5 m east: served after one 2 m slot (d = 12.5 <= 13)

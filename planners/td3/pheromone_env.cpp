@@ -91,6 +91,20 @@ void PheromoneEnv::reset(VecF& state, Vec2 start) {
   observe(state);
 }
 
+// Sum over the unserved GUs of the approach that kappa_con pays this slot (Eq. 13, or its
+// clamped form), from d_prev_ to d_now_.
+double PheromoneEnv::approach() const {
+  double sum = 0.0;
+  for (int i = 0; i < I_; ++i) {
+    if (m_.served(i)) continue;
+    if (rw_.con_clamped)
+      sum += std::clamp(d_prev_[i], rsv_, rrx_) - std::clamp(d_now_[i], rsv_, rrx_);
+    else if (d_now_[i] > rsv_ && d_now_[i] <= rrx_)
+      sum += d_prev_[i] - d_now_[i];
+  }
+  return sum;
+}
+
 EnvStep PheromoneEnv::step(const VecF& a, VecF& next_state) {
   EnvStep out;
   const auto [theta, v] = command(a);
@@ -98,9 +112,7 @@ EnvStep PheromoneEnv::step(const VecF& a, VecF& next_state) {
   distances(d_now_);
   // Eq. (12) with the indicator of Eq. (13).
   double z = zeta_ + out.slot.served_now * rw_.kappa_cov - rw_.kappa_dis;
-  if (rw_.rho != 0.0)
-    for (int i = 0; i < I_; ++i)
-      if (!m_.served(i) && d_now_[i] > rsv_ && d_now_[i] <= rrx_) z += rw_.rho * (d_prev_[i] - d_now_[i]);
+  if (rw_.rho != 0.0) z += rw_.rho * approach();
   if (out.slot.refused) z -= rw_.P_ob;
   const double g = guide(d_now_);  // g_n: the distances after this slot's move, the GUs still unserved
   z += rw_.rho_guide * (guide_prev_ - g);

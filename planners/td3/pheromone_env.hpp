@@ -37,6 +37,12 @@ struct PheromoneReward {
   bool difference = false;
   double kappa_r_dis = 1.0;  // scale of r_dis = 1 / sum d_n at completion (paper: 1)
   double rho_guide = 0.0;    // guide beyond the reception radius: rho_guide (g_{n-1} - g_n) (paper: 0)
+  // kappa_con of Eq. (13) as printed pays rho (d_{i,n-1} - d_{i,n}) for a step that ends in
+  // the reception annulus: a step in from outside earns, the step back out costs nothing,
+  // so flying to and fro across the reception radius gains pheromone without serving.
+  // Clamped pays rho (c(d_{i,n-1}) - c(d_{i,n})), c = the distance clamped to [service
+  // radius, reception radius]: potential-based, no gain from any loop (deviation; paper: false).
+  bool con_clamped = false;
 };
 
 // How states and actions are encoded for the networks.
@@ -81,7 +87,8 @@ class PheromoneEnv {
  private:
   void observe(VecF& state) const;
   void distances(std::vector<double>& d) const;
-  double guide(const std::vector<double>& d) const;  // g of distances d to the GUs, over the unserved ones
+  double guide(const std::vector<double>& d) const;
+  double approach() const;  // kappa_con's distance term of this slot, summed over the unserved GUs  // g of distances d to the GUs, over the unserved ones
 
   Scenario sc_;
   Mission m_;

@@ -41,6 +41,7 @@ constexpr Variant kVariants[] = {
 };
 
 enum class RewardForm { difference, level };
+enum class ConForm { printed, clamped };
 enum class ActionForm { vector, angle };
 enum class ExplSchedule { episode, budget };
 enum class HeadingNoise { clip, wrap };
@@ -52,6 +53,7 @@ struct Td3Options {
   std::string hidden = "64,64";
   PheromoneReward reward;  // kappa_cov, kappa_dis, rho, P_ob, kappa_r_dis, rho_guide
   RewardForm reward_form = RewardForm::difference;
+  ConForm con_form = ConForm::printed;
   int nearest_k = 3;
   ActionForm action = ActionForm::vector;
   int warmup = Td3Hyper{}.learning_starts;
@@ -256,6 +258,10 @@ void Td3Planner::declare_all() {
   declare_param("reward_form", o_.reward_form, {{"difference", RewardForm::difference}, {"level", RewardForm::level}},
                 "Eq. (6): level pays r_tanh(zeta_n) every slot (as printed); difference pays its change "
                 "(deviation, docs/td3.md)");
+  declare_param("con_form", o_.con_form, {{"printed", ConForm::printed}, {"clamped", ConForm::clamped}},
+                "kappa_con, Eq. (13): printed pays a step that ends in the reception annulus (flying to and fro across "
+                "the reception radius gains pheromone); clamped pays the change of the distance clamped to the annulus "
+                "(potential-based; deviation, docs/td3.md)");
   declare_param("rho_guide", o_.reward.rho_guide, {0, 1e9},
                 "guide beyond the reception radius, potential-based (deviation, docs/td3.md; paper: 0)");
   declare_param("nearest_k", o_.nearest_k, {0, 64},
@@ -327,6 +333,7 @@ EnvOptions Td3Planner::environment() const {
   EnvOptions e;
   e.reward = o_.reward;
   e.reward.difference = o_.reward_form == RewardForm::difference;
+  e.reward.con_clamped = o_.con_form == ConForm::clamped;
   e.encoding = {o_.nearest_k, o_.action == ActionForm::vector};
   e.step_cap = o_.step_cap;
   return e;
