@@ -138,7 +138,8 @@ TEST(Td3Planner, UpdatesPerStepNStepAndGradClipAreLeversThatChangeTraining) {
     return p->solve(sc, 7, TerminationCondition());
   };
   const auto base = run(nlohmann::json::object());
-  const auto explicit_defaults = run({{"updates_per_step", 1}, {"n_step", 1}, {"grad_clip", 0}});
+  const auto explicit_defaults =
+      run({{"updates_per_step", 1}, {"n_step", 1}, {"grad_clip", 0}, {"at_cap", "bootstrap"}, {"con_form", "printed"}});
   EXPECT_EQ(base.path, explicit_defaults.path);
   EXPECT_EQ(base.info.at("learning_curve"), explicit_defaults.info.at("learning_curve"));
   // Twice the updates after the same warm-up: the learning_starts transitions never update.
@@ -159,6 +160,13 @@ TEST(Td3Planner, UpdatesPerStepNStepAndGradClipAreLeversThatChangeTraining) {
   EXPECT_NE(clipped.info.at("learning_curve").at("critic_loss"), base.info.at("learning_curve").at("critic_loss"));
   ASSERT_EQ(cnorms.size(), norms.size());
   EXPECT_GT(norms.back().get<double>(), 1e-6);
+  // Episodes cut at a 40-slot cap stored as terminal: other targets, the same transitions.
+  auto capped = nlohmann::json{{"step_cap", 40}};
+  const auto boot = run(capped);
+  capped["at_cap"] = "terminal";
+  const auto term = run(capped);
+  EXPECT_EQ(term.info.at("transitions"), boot.info.at("transitions"));
+  EXPECT_NE(term.info.at("learning_curve").at("critic_loss"), boot.info.at("learning_curve").at("critic_loss"));
 }
 
 TEST(Td3Planner, BadParametersAreNamed) {

@@ -204,7 +204,7 @@ def train(gu_count, seed, overrides=None, max_steps=None, log=None):
             a = explore_action(agent, s, sigma, rng, p, vector, transitions)
             transitions += 1
             s2, r, term, trunc, info = env.step(a)
-            agent.remember(s, a, r, s2, term)  # truncation bootstraps, completion does not
+            agent.remember(s, a, r, s2, term or (trunc and p["at_cap"] == "terminal"))  # at_cap = bootstrap: truncation bootstraps
             for _ in range(p["updates_per_step"]):
                 if agent.size > p["learning_starts"]:
                     agent.update(rng)
@@ -437,6 +437,8 @@ def main(argv=None):
         p = uavvlc.planner_params("td3", overrides)  # bad parameters: fail before any training
         if p["n_step"] != 1:
             raise ValueError(f"n_step = {p['n_step']}: td3_torch.py implements one-step returns only; allowed: 1")
+        if p["grad_clip"] != 0:
+            raise ValueError(f"grad_clip = {p['grad_clip']}: td3_torch.py does not clip gradients; allowed: 0")
         for g in gus:
             UavVlcEnv(g, 1, planner="td3", planner_params=overrides)
     except ValueError as e:

@@ -42,6 +42,7 @@ constexpr Variant kVariants[] = {
 
 enum class RewardForm { difference, level };
 enum class ConForm { printed, clamped };
+enum class AtCap { bootstrap, terminal };
 enum class ActionForm { vector, angle };
 enum class ExplSchedule { episode, budget };
 enum class HeadingNoise { clip, wrap };
@@ -50,6 +51,7 @@ enum class Select { best, final };
 // Every parameter of a TD3 planner; Td3Planner's constructor binds each to its name.
 struct Td3Options {
   int episodes = 300, step_cap = 300;
+  AtCap at_cap = AtCap::bootstrap;
   std::string hidden = "64,64";
   PheromoneReward reward;  // kappa_cov, kappa_dis, rho, P_ob, kappa_r_dis, rho_guide
   RewardForm reward_form = RewardForm::difference;
@@ -248,7 +250,10 @@ class Td3Planner final : public Planner {
 // Each parameter once, bound to its field of o_; the defaults are the variant's.
 void Td3Planner::declare_all() {
   declare_param("episodes", o_.episodes, {1, 1e6}, "training episodes N_max (paper: 8000)");
-  declare_param("step_cap", o_.step_cap, {1, 1e6}, "slots per episode before truncation (bootstraps, not terminal)");
+  declare_param("step_cap", o_.step_cap, {1, 1e6}, "slots per episode before truncation");
+  declare_param("at_cap", o_.at_cap, {{"bootstrap", AtCap::bootstrap}, {"terminal", AtCap::terminal}},
+                "the transition cut by the step cap: bootstrap (time limits as TD3's authors treat them) or terminal "
+                "(no bootstrap, as if the mission ended there; lever, docs/td3.md)");
   declare_param("hidden", o_.hidden, {}, "hidden layer widths of the actor and both critics");
   declare_param("kappa_cov", o_.reward.kappa_cov, {1e-9, 1e9}, "pheromone per GU served, Eq. (12)");
   declare_param("kappa_dis", o_.reward.kappa_dis, {0, 1e9}, "pheromone lost per slot, Eq. (12)");
@@ -386,7 +391,7 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
     const EnvStep step = env.step(a, s2);
     window.push(s, a, step.reward);
     if (step.terminal || step.truncated)
-      window.flush(s2, step.terminal, remember);
+      window.flush(s2, step.terminal || (step.truncated && o_.at_cap == AtCap::terminal), remember);
     else if (window.full())
       window.emit_oldest(s2, false, remember);
     for (int k = 0; k < o_.updates_per_step && agent.ready(); ++k) {

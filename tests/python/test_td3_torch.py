@@ -38,6 +38,8 @@ def test_bad_td3_parameters_exit_2_before_training(tmp_path):
     assert r.returncode == 2 and "reward_form" in r.stderr and not (tmp_path / "p.json").exists()
     r = run([sys.executable, TOOL, "--set", "n_step=3", "--out", str(tmp_path / "p.json")])
     assert r.returncode == 2 and "n_step = 3" in r.stderr and not (tmp_path / "p.json").exists()
+    r = run([sys.executable, TOOL, "--set", "grad_clip=1", "--out", str(tmp_path / "p.json")])
+    assert r.returncode == 2 and "grad_clip = 1" in r.stderr and not (tmp_path / "p.json").exists()
 
 
 def _tool_module():
