@@ -93,13 +93,8 @@ TEST(Td3Env, PrintedKappaConPaysALoopAcrossTheReceptionRadiusAndTheClampedFormDo
       env.step(action(2 * M_PI, 1.0), s2);  // east, 2 m closer
       env.step(action(M_PI, 1.0), s2);      // west, back to 23.5 m
     }
-    const double in_part = sc.reception_radius_m - 21.5;
-    if (clamped) {
-      EXPECT_NEAR(env.zeta(), 0.0, 1e-9);
-    } else {
-      EXPECT_NEAR(env.zeta(), 10 * 0.1 * 2.0, 1e-9);  // 2 m paid per loop, never given back
-      EXPECT_GT(10 * 0.1 * 2.0, 10 * 0.1 * in_part);
-    }
+    // Printed: 2 m paid per loop, never given back; clamped: every loop sums to 0.
+    EXPECT_NEAR(env.zeta(), clamped ? 0.0 : 10 * 0.1 * 2.0, 1e-9) << (clamped ? "clamped" : "printed");
   }
   // Inside the annulus both forms pay rho per metre, towards and away alike.
   rw.con_clamped = true;

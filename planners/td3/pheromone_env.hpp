@@ -87,8 +87,8 @@ class PheromoneEnv {
  private:
   void observe(VecF& state) const;
   void distances(std::vector<double>& d) const;
-  double guide(const std::vector<double>& d) const;
-  double approach() const;  // kappa_con's distance term of this slot, summed over the unserved GUs  // g of distances d to the GUs, over the unserved ones
+  double guide(const std::vector<double>& d) const;  // g of distances d to the GUs, over the unserved ones
+  double approach() const;  // kappa_con's distance term of this slot, summed over the unserved GUs
 
   Scenario sc_;
   Mission m_;

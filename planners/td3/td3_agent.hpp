@@ -61,8 +61,8 @@ class Td3Agent {
 
   std::int64_t updates() const { return updates_; }
   float last_critic_loss() const { return last_critic_loss_; }
-  // Mean of Q1(s, a) over the last critic step's batch, before the step: a critic that
-  // overestimates shows Q above the returns the policy can reach.
+  // Mean of Q1(s, a) over the last critic step's batch, before the step: a drifting critic
+  // shows Q away from the returns the policy reaches.
   float last_q_mean() const { return last_q_mean_; }
   // L2 norm of critic 1's gradient in the last critic step, before any clipping (grad_clip).
   float last_critic_grad_norm() const { return last_critic_grad_norm_; }

@@ -159,7 +159,7 @@ struct LearningCurve {
                  episode_length = nlohmann::json::array(), served = nlohmann::json::array(),
                  greedy_eval = nlohmann::json::array();
   nlohmann::json critic_loss = nlohmann::json::array();  // per-episode mean: diverging critics show here
-  nlohmann::json q_mean = nlohmann::json::array();       // per-episode mean of Q1 over the batches: overestimation shows here
+  nlohmann::json q_mean = nlohmann::json::array();       // per-episode mean of Q1 over the batches: a drifting critic shows here
   nlohmann::json critic_grad_norm = nlohmann::json::array();  // per-episode mean, before clipping: scale of grad_clip
   std::vector<double> returns;
   std::vector<int> lengths;
