@@ -133,8 +133,10 @@ void Td3Agent::critic_step() {
     loss += dLoss_dQ_.squaredNorm() * inv_B;
     dLoss_dQ_ *= 2.0f * inv_B;
     net->backward(*ws, dLoss_dQ_, ParamGrad::write, InputGrad::skip);
-    const double norm = net->clip_gradient_norm(h_.grad_clip);
-    if (net == &critic1_) last_critic_grad_norm_ = static_cast<float>(norm);
+    if (net == &critic1_)
+      last_critic_grad_norm_ = static_cast<float>(net->clip_gradient_norm(h_.grad_clip));
+    else if (h_.grad_clip > 0.0f)
+      net->clip_gradient_norm(h_.grad_clip);
     opt->step(*net);
   }
   last_critic_loss_ = loss;
