@@ -153,7 +153,7 @@ TEST(Td3Planner, UpdatesPerStepNStepAndGradClipAreLeversThatChangeTraining) {
   EXPECT_NE(n3.info.at("learning_curve").at("critic_loss"), base.info.at("learning_curve").at("critic_loss"));
   EXPECT_EQ(n3.path.front(), sc.start);
   // A limit far below the measured gradient norms clips every step and changes training;
-  // the norms recorded are those before clipping, so the first update's is the same.
+  // the norms are recorded (before clipping) for every episode either way.
   const auto& norms = base.info.at("learning_curve").at("critic_grad_norm");
   const auto clipped = run({{"grad_clip", 1e-6}});
   const auto& cnorms = clipped.info.at("learning_curve").at("critic_grad_norm");

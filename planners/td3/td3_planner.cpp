@@ -233,6 +233,8 @@ class Td3Planner final : public Planner {
 
  private:
   void declare_all();
+  void declare_environment_and_exploration();
+  void declare_learning();
   Td3Hyper hyper() const;
   friend EnvOptions td3::env_options(const Planner& planner);
   EnvOptions environment() const;
@@ -249,6 +251,12 @@ class Td3Planner final : public Planner {
 
 // Each parameter once, bound to its field of o_; the defaults are the variant's.
 void Td3Planner::declare_all() {
+  declare_environment_and_exploration();
+  declare_learning();
+}
+
+// The episode, the reward of Eqs. (6), (12), (13), the encoding and the exploration.
+void Td3Planner::declare_environment_and_exploration() {
   declare_param("episodes", o_.episodes, {1, 1e6}, "training episodes N_max (paper: 8000)");
   declare_param("step_cap", o_.step_cap, {1, 1e6}, "slots per episode before truncation");
   declare_param("at_cap", o_.at_cap, {{"bootstrap", AtCap::bootstrap}, {"terminal", AtCap::terminal}},
@@ -287,6 +295,10 @@ void Td3Planner::declare_all() {
   declare_param("expl_decay", o_.expl_decay, {0, 1}, "per-episode decay of the exploration std (paper's sigma)");
   declare_param("expl_floor", o_.expl_floor, {0, 10},
                 "lower bound of the decayed exploration std (paper: 0; TD3's authors: a constant 0.1)");
+}
+
+// TD3's own hyperparameters, the levers, the evaluation and the output.
+void Td3Planner::declare_learning() {
   declare_param("batch", o_.batch, {1, 65536}, "mini-batch |B|");
   declare_param("learning_starts", o_.learning_starts, {0, 1e9}, "R_th: updates start once |R| > R_th");
   declare_param("buffer_capacity", o_.buffer_capacity, {1, 1e8},

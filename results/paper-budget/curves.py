@@ -9,9 +9,9 @@
 
 Per run: the greedy result of the selected snapshot, the convergence episode and steps (the
 planner's rule), the curve summary, then per block of N episodes (default 500): mean return,
-mean episode length (slots), share of episodes cut at the slot cap S (default 300, the planners' step_cap), mean critic loss, mean Q1 over the update batches (q_mean; documents from before it
-have none: nan), the share
-of greedy evaluations that served every GU and the best of their distances, and the cumulative
+mean episode length (slots), share of episodes cut at the slot cap S (default 300, the
+planners' step_cap), mean critic loss, mean Q1 over the update batches (q_mean; nan in
+documents from before it), the share of greedy evaluations that served every GU and the best of their distances, and the cumulative
 environment steps (time slots) at the block's end.
 """
 import json
