@@ -7,6 +7,8 @@
 //                      encoding (2 * 30 + 3 + 3 * 3 = 72 floats), hidden 64x64 and 256x256,
 //                      with its FLOP rate (counted from the layer shapes, td3_update_flops).
 //  BM_Transpose        W^T of a layer's weights (rows x cols), made before each backward.
+//  BM_Product          one layer product alone on hot caches (m x n x k, forward W X with
+//                      bias and ReLU, or the weight gradient G X^T): the kernels' own rate.
 //  BM_Td3TrainingStep  the realistic sequence: act, environment step, remember, update,
 //                      on the I = 30 scenario (the allocator sees the interleaving).
 //  BM_PheromoneEnvStep one environment slot alone.
@@ -110,6 +112,36 @@ static void BM_Transpose(benchmark::State& st) {
   st.SetBytesProcessed(st.iterations() * 2 * static_cast<std::int64_t>(W.size() * sizeof(float)));
 }
 BENCHMARK(BM_Transpose)->Args({64, 74})->Args({64, 64})->Args({256, 74})->Args({256, 256})->Unit(benchmark::kNanosecond);
+
+// One product of the update on hot caches: arg 0..2 = m, n, k of C (m x n) = A (m x k) B (k x n);
+// arg 3 = 0 for the forward W X (bias and ReLU applied as stored: X column-major, one sample per
+// column), 1 for the weight gradient G X^T (B read row by row). The update's layer products
+// are these shapes with n or k = the batch of 256.
+static void BM_Product(benchmark::State& st) {
+  const int m = static_cast<int>(st.range(0)), n = static_cast<int>(st.range(1)), k = static_cast<int>(st.range(2));
+  const bool forward = st.range(3) == 0;
+  MatF A = MatF::Random(m, k), B = forward ? MatF::Random(k, n) : MatF::Random(n, k), C(m, n);
+  VecF bias = VecF::Random(m);
+  const gemm::Operand b = forward ? gemm::Operand{B.data(), 1, k} : gemm::Operand{B.data(), n, 1};
+  gemm::Epilogue e;
+  if (forward) e.bias = bias.data(), e.relu = true;
+  for (auto _ : st) {
+    gemm::product(m, n, k, {A.data(), 1, m}, b, {C.data(), 1, m}, e);
+    benchmark::DoNotOptimize(C.data());
+    benchmark::ClobberMemory();
+  }
+  const double flops = 2.0 * m * n * k * static_cast<double>(st.iterations());
+  st.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Product)
+    ->ArgNames({"m", "n", "k", "dW"})
+    ->Args({64, 256, 74, 0})
+    ->Args({64, 256, 64, 0})
+    ->Args({64, 64, 256, 1})
+    ->Args({64, 74, 256, 1})
+    ->Args({256, 256, 256, 0})
+    ->Args({256, 256, 256, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 static void BM_Td3TrainingStep(benchmark::State& st) {
   const int hidden = static_cast<int>(st.range(0));
