@@ -360,3 +360,39 @@ TEST(NStepReturns, TheBootstrapWeightScalesTheStoredNotDone) {
   EXPECT_EQ(b.not_done()(0, 0), 0.25f);
   EXPECT_EQ(b.not_done()(0, 1), 0.0f);
 }
+
+// The ring keeps each transition's fields together in one record: every field of a
+// sampled column must come from the same stored transition, the oldest ones overwritten.
+TEST(ReplayBufferRecords, ASampleKeepsEachTransitionsFieldsTogetherAcrossTheWrap) {
+  constexpr int kStateDim = 3, kActionDim = 2, kCapacity = 4, kAdded = 7;
+  ReplayBuffer b(kStateDim, kActionDim, kCapacity);
+  const auto field = [](int n, int k) { return static_cast<float>(100 * n + k); };  // transition n, element k
+  for (int n = 0; n < kAdded; ++n) {
+    VecF s(kStateDim), a(kActionDim), s2(kStateDim);
+    for (int k = 0; k < kStateDim; ++k) s(k) = field(n, k), s2(k) = field(n, 50 + k);
+    for (int k = 0; k < kActionDim; ++k) a(k) = field(n, 10 + k);
+    b.add(s, a, field(n, 20), s2, n % 2 == 1, 0.5f);
+  }
+  ASSERT_EQ(b.size(), kCapacity);
+  EXPECT_EQ(b.next_index(), kAdded % kCapacity);
+  EXPECT_EQ(b.states()(0, 0), field(4, 0));  // slot 0 holds transition 4 after the wrap
+  EXPECT_EQ(b.next_states()(2, 2), field(6, 52));
+  Batch batch;
+  batch.resize(kStateDim, kActionDim, 64);
+  Rng rng(3);
+  b.sample(rng, batch);
+  std::vector<bool> seen(kAdded, false);
+  for (int j = 0; j < 64; ++j) {
+    const int n = static_cast<int>(batch.state(0, j)) / 100;
+    ASSERT_GE(n, kAdded - kCapacity) << "an overwritten transition was sampled";
+    seen[n] = true;
+    for (int k = 0; k < kStateDim; ++k) {
+      EXPECT_EQ(batch.state(k, j), field(n, k));
+      EXPECT_EQ(batch.next_state(k, j), field(n, 50 + k));
+    }
+    for (int k = 0; k < kActionDim; ++k) EXPECT_EQ(batch.action(k, j), field(n, 10 + k));
+    EXPECT_EQ(batch.reward(0, j), field(n, 20));
+    EXPECT_EQ(batch.not_done(0, j), n % 2 == 1 ? 0.0f : 0.5f);
+  }
+  for (int n = kAdded - kCapacity; n < kAdded; ++n) EXPECT_TRUE(seen[n]) << "transition " << n << " never sampled";
+}

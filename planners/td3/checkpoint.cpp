@@ -10,7 +10,7 @@
 namespace uavvlc::td3 {
 
 // Visits every piece of learned or optimiser state of an agent, in file order:
-// f(name, MatF&), f(name, VecF&), f(name, std::int64_t&), and f.range(name, value, lo, hi)
+// f(name, matrix) (a MatF, a VecF or rows of a MatF), f(name, std::int64_t&), and f.range(name, value, lo, hi)
 // for each count that must lie in [lo, hi] for this agent.
 struct CheckpointAccess {
   template <class F>
@@ -93,12 +93,13 @@ struct Writer {
     raw(v);
   }
   template <class M>
-  void operator()(const char* n, M& m) {
+  void operator()(const char* n, M&& m) {
     name(n);
     raw(std::uint8_t{1});
     raw(static_cast<std::int64_t>(m.rows()));
     raw(static_cast<std::int64_t>(m.cols()));
-    out.write(reinterpret_cast<const char*>(m.data()), static_cast<std::streamsize>(sizeof(float) * m.size()));
+    for (Eigen::Index c = 0; c < m.cols(); ++c)  // column by column: m may be rows of a larger matrix
+      out.write(reinterpret_cast<const char*>(m.col(c).data()), static_cast<std::streamsize>(sizeof(float) * m.rows()));
   }
   void range(const char*, std::int64_t, std::int64_t, std::int64_t) {}
 };
@@ -125,15 +126,16 @@ struct Reader {
     v = raw<std::int64_t>(n);
   }
   template <class M>
-  void operator()(const char* n, M& m) {
+  void operator()(const char* n, M&& m) {
     expect(n, 1);
     const auto r = raw<std::int64_t>(n), c = raw<std::int64_t>(n);
     if (r != m.rows() || c != m.cols())
       throw InputError(where("item " + std::string(n) + " is " + std::to_string(r) + "x" + std::to_string(c) +
                              " but this agent has " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) +
                              " (different state size, hidden sizes or buffer capacity)"));
-    if (!in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(float) * m.size())))
-      throw InputError(where("truncated in " + std::string(n)));
+    for (Eigen::Index col = 0; col < m.cols(); ++col)
+      if (!in.read(reinterpret_cast<char*>(m.col(col).data()), static_cast<std::streamsize>(sizeof(float) * m.rows())))
+        throw InputError(where("truncated in " + std::string(n)));
   }
   void range(const char* n, std::int64_t v, std::int64_t lo, std::int64_t hi) {
     if (v < lo || v > hi)

@@ -1,6 +1,6 @@
 #pragma once
 // The experience replay buffer R of Algorithm 1: a ring of transitions
-// (s_n, a_n, r_n, s_{n+1}, not_done) stored column-wise in float32, and a sampler
+// (s_n, a_n, r_n, s_{n+1}, not_done), one float32 column per transition, and a sampler
 // that gathers a mini-batch into caller-owned matrices (no allocation per batch).
 #include <algorithm>
 #include <cstdint>
@@ -29,10 +29,11 @@ struct Batch {
 
 class ReplayBuffer {
  public:
+  using Rows = Eigen::Block<MatF>;  // some rows of the records, all transitions
+
   ReplayBuffer() = default;
   ReplayBuffer(int state_dim, int action_dim, int capacity)
-      : s_(state_dim, capacity), a_(action_dim, capacity), s2_(state_dim, capacity), r_(1, capacity),
-        nd_(1, capacity), capacity_(capacity) {}
+      : records_(2 * state_dim + action_dim + 2, capacity), sd_(state_dim), ad_(action_dim), capacity_(capacity) {}
 
   // done = true only for a terminal transition (mission complete): it does not
   // bootstrap. Hitting the step cap is not terminal and is stored with done = false.
@@ -40,11 +41,11 @@ class ReplayBuffer {
   // n_step.hpp) on a transition that bootstraps.
   template <class S, class A, class S2>
   void add(const S& s, const A& a, float r, const S2& s2, bool done, float bootstrap = 1.0f) {
-    s_.col(next_) = s;
-    a_.col(next_) = a;
-    s2_.col(next_) = s2;
-    r_(0, next_) = r;
-    nd_(0, next_) = done ? 0.0f : bootstrap;
+    states().col(next_) = s;
+    actions().col(next_) = a;
+    next_states().col(next_) = s2;
+    records_(reward_row(), next_) = r;
+    records_(reward_row() + 1, next_) = done ? 0.0f : bootstrap;
     next_ = (next_ + 1) % capacity_;
     size_ = std::min(size_ + 1, capacity_);
   }
@@ -62,11 +63,11 @@ class ReplayBuffer {
     for (int j = 0; j < B; ++j) {
       if (j + kAhead < B) prefetch(sample_index_[j + kAhead]);
       const Eigen::Index i = sample_index_[j];
-      out.state.col(j) = s_.col(i);
-      out.action.col(j) = a_.col(i);
-      out.next_state.col(j) = s2_.col(i);
-      out.reward(0, j) = r_(0, i);
-      out.not_done(0, j) = nd_(0, i);
+      out.state.col(j) = states().col(i);
+      out.action.col(j) = actions().col(i);
+      out.next_state.col(j) = next_states().col(i);
+      out.reward(0, j) = records_(reward_row(), i);
+      out.not_done(0, j) = records_(reward_row() + 1, i);
     }
   }
 
@@ -88,26 +89,30 @@ class ReplayBuffer {
     size_ = size;
     next_ = next;
   }
-  // Raw storage, for checkpoints.
-  MatF& states() { return s_; }
-  MatF& actions() { return a_; }
-  MatF& next_states() { return s2_; }
-  MatF& rewards() { return r_; }
-  MatF& not_done() { return nd_; }
+  // The fields, one column per transition (views into the records, for checkpoints).
+  Rows states() { return records_.middleRows(0, sd_); }
+  Rows actions() { return records_.middleRows(sd_, ad_); }
+  Rows rewards() { return records_.middleRows(reward_row(), 1); }
+  Rows not_done() { return records_.middleRows(reward_row() + 1, 1); }
+  Rows next_states() { return records_.middleRows(reward_row() + 2, sd_); }
 
  private:
+  int reward_row() const { return sd_ + ad_; }
+
+  // Every cache line of transition i's record.
   void prefetch(Eigen::Index i) const {
     constexpr int kLine = 64 / sizeof(float);
-    for (Eigen::Index r = 0; r < s_.rows(); r += kLine) {
-      __builtin_prefetch(&s_(r, i));
-      __builtin_prefetch(&s2_(r, i));
-    }
-    __builtin_prefetch(&a_(0, i));
-    __builtin_prefetch(&r_(0, i));
-    __builtin_prefetch(&nd_(0, i));
+    const float* first = &records_(0, i);
+    for (Eigen::Index r = 0; r < records_.rows(); r += kLine) __builtin_prefetch(first + r);
+    __builtin_prefetch(first + records_.rows() - 1);
   }
 
-  MatF s_, a_, s2_, r_, nd_;
+  // One column per transition: s, a, r, not_done, s' stored together, so that a sampled
+  // transition is about 10 consecutive cache lines on one or two pages (five separate
+  // arrays cost 13 lines on 5 pages: the gather from a ring larger than the caches waits
+  // on each of them).
+  MatF records_;
+  int sd_ = 0, ad_ = 0;
   int capacity_ = 0, size_ = 0, next_ = 0;
   std::vector<Eigen::Index> sample_index_;  // scratch of sample(), sized once
 };
