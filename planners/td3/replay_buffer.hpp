@@ -52,7 +52,7 @@ class ReplayBuffer {
 
   // Uniform sample with replacement, like the authors' reference implementation. All
   // indices are drawn first (the same draws, in the same order, as one at a time) so
-  // each transition's columns can be prefetched a few samples ahead of the copy: the
+  // each transition's record can be prefetched a few samples ahead of the copy: the
   // buffer is far larger than the caches and the gather is otherwise latency-bound.
   void sample(Rng& rng, Batch& out) {
     const int B = static_cast<int>(out.state.cols());
