@@ -8,6 +8,7 @@
 //   bench_all score PATHS --out F external paths judged by the same replay (bench/lib/score.hpp)
 #include <csignal>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -87,6 +88,7 @@ int run_instance_files(const BenchConfig& cfg, const std::vector<std::string>& f
 struct SweepFlags {
   std::string profile = "quick", preset_name, config_file, planners, gu_counts, altitudes, out = "bench.json";
   std::string shard_text, resume_file, ompl_prefix, best_known, seeds, threads = "1", td3_episodes, checkpoint = "60";
+  std::string progress_dir;
   std::vector<std::string> instances;
   bool record_paths = false, quiet = false, list = false, closed_tour = false;
   std::vector<std::string> sets;
@@ -122,6 +124,10 @@ void add_sweep_flags(CLI::App& app, SweepFlags& f) {
   app.add_option("--resume", f.resume_file, "skip the cells already in this output of the same config")->type_name("FILE");
   app.add_option("--ompl-log", f.ompl_prefix, "also write OMPL benchmark logs PREFIX.I<I>.h<h>.log")->type_name("PREFIX");
   app.add_option("--checkpoint", f.checkpoint, "write finished runs to --out every S s (default 60; 0: off)")->type_name("S");
+  app.add_option("--progress-dir", f.progress_dir,
+                 "with --checkpoint: where long trainings keep their progress every S s, so a --resume goes on "
+                 "inside a cell (default: bench_all.progress beside --out)")
+      ->type_name("DIR");
 }
 
 void list_planners() {
@@ -176,6 +182,19 @@ RunnerOptions runner_options(const SweepFlags& f) {
   opt.checkpoint_s = parse_number(f.checkpoint, "--checkpoint");
   if (opt.checkpoint_s < 0) throw InputError("--checkpoint " + f.checkpoint + ": must be a number of seconds >= 0");
   opt.quiet = f.quiet;
+  if (!f.progress_dir.empty()) {
+    if (!(opt.checkpoint_s > 0)) throw InputError("--progress-dir: only with --checkpoint S, S > 0");
+    // Made by the first training that saves; until then it must be creatable (nothing is written now).
+    std::error_code ec;
+    const bool exists = std::filesystem::is_directory(f.progress_dir, ec);
+    check_writable(exists ? (std::filesystem::path(f.progress_dir) / "progress").string() : f.progress_dir,
+                   "--progress-dir");
+  }
+  if (opt.checkpoint_s > 0) {
+    const std::filesystem::path out(f.out);
+    opt.progress_dir = !f.progress_dir.empty() ? f.progress_dir
+                                               : ((out.has_parent_path() ? out.parent_path() : ".") / "bench_all.progress").string();
+  }
   return opt;
 }
 
@@ -185,15 +204,17 @@ int run_sweep(const BenchConfig& cfg, const SweepFlags& f, const RunnerOptions& 
   const auto alts = resolve_altitudes(cfg, ch);
   const auto cells = make_cells(cfg, alts);
   Results results(cells.size());
-  if (!f.resume_file.empty()) {
-    const auto probe = sweep_document(cfg, ch, alts, cells, shard, results);  // this sweep's config
-    load_resume(f.resume_file, probe.at("config"), cells, shard, results);
-  }
-  const bool complete = run_cells(cfg, ch, cells, shard, opt, results, [&](const Results& snapshot) {
+  const auto config = sweep_document(cfg, ch, alts, cells, shard, results).at("config");  // this sweep's
+  if (!f.resume_file.empty()) load_resume(f.resume_file, config, cells, shard, results);
+  RunnerOptions ropt = opt;
+  ropt.progress_tag = progress_tag_of(config);
+  const bool complete = run_cells(cfg, ch, cells, shard, ropt, results, [&](const Results& snapshot) {
     write_file_atomic(f.out, sweep_document(cfg, ch, alts, cells, shard, snapshot).dump(1) + "\n");
+    remove_progress_files(ropt, cells, snapshot);
   });
   const auto doc = sweep_document(cfg, ch, alts, cells, shard, results);
   write_file_atomic(f.out, doc.dump(1) + "\n");
+  remove_progress_files(ropt, cells, results);
   if (!complete) {
     const auto& n = doc.at("cells");
     std::cerr << "bench_all: interrupted: wrote " << n.at("finished") << " of " << n.at("selected") << " runs to "

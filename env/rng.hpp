@@ -2,6 +2,7 @@
 // A portable random generator: xoshiro256** seeded by splitmix64, with our own
 // uniform and normal transforms. std:: distributions are implementation-defined,
 // so scenarios built on them would differ between standard libraries.
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -43,6 +44,11 @@ class Rng {
     return result;
   }
   std::uint64_t operator()() { return next(); }
+  // The generator's whole state, to continue a stopped computation with the same draws.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void set_state(const std::array<std::uint64_t, 4>& s) {
+    for (int k = 0; k < 4; ++k) s_[k] = s[k];
+  }
   static constexpr std::uint64_t min() { return 0; }
   static constexpr std::uint64_t max() { return ~0ULL; }
 

@@ -52,6 +52,17 @@ struct ParamSpec {
   std::string help;
 };
 
+/// Where a long-running planner keeps its progress, so that a stopped process can go on
+/// (bench_all --checkpoint): a file path (the planner may also use PATH.* beside it) and how
+/// often to write it. A planner that uses it writes its state there after at most `every_s`
+/// seconds of planning, again every `every_s`, and when stopped; a later solve of the same
+/// scenario, seed and parameters continues from it with the result of a run never stopped.
+/// The caller removes the files once it has stored the result. Empty path: none (default).
+struct ProgressFile {
+  std::string path;
+  double every_s = 0.0;
+};
+
 /// What solve returns: the waypoints from the start position, the status, and extras that go
 /// into the run's `info` in the JSON.
 struct PlanOutput {
@@ -85,6 +96,10 @@ class Planner {
   /// planner could not run with on `gu_count` GUs, e.g. memory it would allocate up front.
   /// Called before a sweep starts with its largest GU count; by default nothing is refused.
   virtual void check_resources(int gu_count) const { (void)gu_count; }
+  /// Where to keep progress during the next solve (see ProgressFile); planners that finish
+  /// quickly ignore it.
+  void set_progress_file(ProgressFile f) { progress_file_ = std::move(f); }
+  const ProgressFile& progress_file() const { return progress_file_; }
 
  protected:
   /// Inclusive range of a number parameter.
@@ -129,6 +144,7 @@ class Planner {
   std::vector<Binding> bindings_;
   nlohmann::json overrides_ = nlohmann::json::object();
   std::string name_;
+  ProgressFile progress_file_;
 };
 
 // The allocators of the registered planners, one per line of planners/planners.def.

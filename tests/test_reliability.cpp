@@ -284,3 +284,31 @@ TEST(BenchAll, HStarWrittenOutBesideOptIsTheSameAltitudeListedTwice) {
   EXPECT_FALSE(fs::exists(dir / "out.json"));
   fs::remove_all(dir);
 }
+
+// Ctrl-C inside a long training: the training's progress stays beside --out, a --resume
+// goes on inside the cell, and the result is the uninterrupted one; the progress goes once stored.
+TEST(BenchAll, CtrlCInsideATrainingKeepsItsProgressAndTheResumeEndsAsIfNeverStopped) {
+  const auto dir = temp_dir("train_progress");
+  const std::string sweep =
+      "--planners td3 --gu-counts 5 --seeds 1 --td3-episodes 150 --set lower_bound=false --quiet "
+      "--set planners.td3.hidden=32,32 --set planners.td3.step_cap=150 --set planners.td3.buffer_capacity=20000 ";
+  const auto whole = run_bench_all(sweep + "--checkpoint 0 --out " + (dir / "whole.json").string());
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  const auto progress = dir / "bench_all.progress";
+  const auto has_progress = [&] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(progress, ec))
+      if (e.path().extension() == ".json") return true;
+    return false;
+  };
+  const std::string flags = sweep + "--checkpoint 0.2 ";
+  const int code = run_bench_all_and_signal(flags + "--out " + (dir / "a.json").string(), SIGINT, has_progress);
+  ASSERT_EQ(code, kExitInterrupted);
+  EXPECT_EQ(read_json(dir / "a.json")["runs"].size(), 0u);
+  ASSERT_TRUE(has_progress());
+  const auto resumed = run_bench_all(flags + "--resume " + (dir / "a.json").string() + " --out " + (dir / "b.json").string());
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(strip_timings(read_json(dir / "b.json")["runs"]), strip_timings(read_json(dir / "whole.json")["runs"]));
+  EXPECT_FALSE(fs::exists(progress)) << "the stored run's progress files stayed";
+  fs::remove_all(dir);
+}

@@ -1,6 +1,10 @@
 // The td3 planners end to end on small budgets: the path starts at the start, the
 // replay agrees with what the planner reports, same seed same path, bad params named.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,6 +16,7 @@
 #include "planners/td3/td3_planner.hpp"
 
 using namespace uavvlc;
+using ::testing::AllOf;
 
 namespace {
 nlohmann::json small_budget() {
@@ -201,4 +206,66 @@ TEST(Td3Planner, ItsEnvironmentComesFromItsParametersAndOnlyATd3PlannerHasOne) {
   EXPECT_TRUE(td3::env_options(*make_planner("td3")).reward.difference);
   EXPECT_THAT([] { td3::env_options(*make_planner("scan")); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("planner scan: not a td3 planner")));
+}
+
+// A training stopped any number of times and resumed from its progress file ends with the
+// result of a training never stopped: same path, same learning curve, same snapshot.
+TEST(Td3Planner, ATrainingResumedFromItsProgressFileEndsAsIfNeverStopped) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
+  auto cfg = small_budget();
+  cfg["episodes"] = 60;
+  cfg["buffer_capacity"] = 20000;
+  auto p = make_planner("td3");
+  p->set_params(cfg);
+  const auto whole = p->solve(sc, 7, TerminationCondition());
+  const auto dir = std::filesystem::temp_directory_path() / ("uavvlc_td3_progress_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  for (const double every_s : {0.0, 1e9}) {  // a save after every episode; a save only when stopped
+    p->set_progress_file({(dir / "run.json").string(), every_s});
+    PlanOutput out;
+    int legs = 0;
+    do {
+      out = p->solve(sc, 7, TerminationCondition(0.05));  // each leg stops after 50 ms
+      ++legs;
+    } while (out.status == PlanStatus::timeout && legs < 1000);
+    EXPECT_GE(legs, 2) << "never stopped: the test does not test resuming";
+    EXPECT_EQ(out.path, whole.path) << every_s;
+    EXPECT_EQ(out.status, whole.status);
+    for (const char* key : {"learning_curve", "selected_episode", "updates", "transitions", "final_policy"})
+      EXPECT_EQ(out.info.at(key), whole.info.at(key)) << key << ", every_s " << every_s;
+    std::filesystem::remove_all(dir);
+  }
+}
+
+TEST(Td3Planner, AProgressFileOfAnotherRunOrDamagedIsRefusedNamingIt) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
+  auto cfg = small_budget();
+  cfg["buffer_capacity"] = 20000;
+  auto p = make_planner("td3");
+  p->set_params(cfg);
+  const auto dir = std::filesystem::temp_directory_path() / ("uavvlc_td3_progress_bad_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string file = (dir / "run.json").string();
+  p->set_progress_file({file, 0.0});
+  p->solve(sc, 7, TerminationCondition());  // leaves the state after the last episode
+  ASSERT_TRUE(std::filesystem::exists(file));
+  using ::testing::HasSubstr;
+  EXPECT_THAT([&] { p->solve(sc, 8, TerminationCondition()); },
+              ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr(file), HasSubstr("another run"))));
+  cfg["lr"] = 1e-4;
+  auto q = make_planner("td3");
+  q->set_params(cfg);
+  q->set_progress_file({file, 0.0});
+  EXPECT_THAT([&] { q->solve(sc, 7, TerminationCondition()); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("another run")));
+  const std::string text = [&] {
+    std::ifstream f(file);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  }();
+  std::ofstream(file) << text.substr(0, text.size() / 2);
+  EXPECT_THAT([&] { p->solve(sc, 7, TerminationCondition()); },
+              ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr(file), HasSubstr("malformed"))));
+  std::filesystem::remove_all(dir);
 }

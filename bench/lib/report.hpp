@@ -9,6 +9,7 @@
 #include "bench/lib/config.hpp"
 #include "bench/lib/sweep.hpp"
 #include "env/channel.hpp"
+#include "env/files.hpp"  // write_file_atomic, check_writable
 
 namespace uavvlc {
 
@@ -24,11 +25,5 @@ nlohmann::json make_document(const BenchConfig& c, const Channel& ch, const std:
 
 // "mean +- std" of distance per planner (columns) and GU count (rows), one block per altitude.
 std::string paper_table(const nlohmann::json& summary);
-
-// Writes atomically: FILE.tmp.<pid>, then rename. Throws InputError on failure.
-// `flag` names the option the path came from in messages.
-void write_file_atomic(const std::string& path, const std::string& content, const std::string& flag = "--out");
-// Fails early (InputError) when `path` could not be written later.
-void check_writable(const std::string& path, const std::string& flag = "--out");
 
 }  // namespace uavvlc

@@ -158,6 +158,38 @@ void load_resume(const std::string& path, const nlohmann::json& config, const st
   }
 }
 
+ProgressFile progress_file_of(const RunnerOptions& opt, const Cell& cell) {
+  if (opt.progress_dir.empty() || !(opt.checkpoint_s > 0)) return {};
+  std::ostringstream name;
+  name << cell.planner << ".I" << cell.gu_count << ".h" << nlohmann::json(cell.altitude_m).dump() << ".s" << cell.seed
+       << "." << opt.progress_tag << ".json";
+  return {(std::filesystem::path(opt.progress_dir) / name.str()).string(), opt.checkpoint_s};
+}
+
+std::string progress_tag_of(const nlohmann::json& config) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, 64 bit
+  for (const unsigned char ch : comparable_config(config).dump()) h = (h ^ ch) * 1099511628211ULL;
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+void remove_progress_files(const RunnerOptions& opt, const std::vector<Cell>& cells, const Results& results) {
+  namespace fs = std::filesystem;
+  if (opt.progress_dir.empty()) return;
+  std::error_code ec;
+  if (!fs::is_directory(opt.progress_dir, ec)) return;
+  std::set<std::string> done;
+  for (std::size_t k = 0; k < cells.size() && k < results.size(); ++k)
+    if (results[k]) done.insert(fs::path(progress_file_of(opt, cells[k]).path).filename().string());
+  for (const auto& e : fs::directory_iterator(opt.progress_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const auto json_end = name.find(".json");
+    if (json_end != std::string::npos && done.count(name.substr(0, json_end + 5))) fs::remove(e.path(), ec);
+  }
+  fs::remove(opt.progress_dir, ec);  // only if empty: another sweep's files stay
+}
+
 namespace {
 
 // "[k/n] planner I=.. h=13.00 seed=..: ..." with the altitude as the tables print it.
@@ -198,7 +230,7 @@ class CellPool {
       if (t >= todo_.size()) break;
       const std::size_t k = todo_[t];
       try {
-        const RunRecord r = run_cell(c_, ch_, cells_[k]);
+        const RunRecord r = run_cell(c_, ch_, cells_[k], progress_file_of(opt_, cells_[k]));
         if (interrupted.load()) break;  // possibly cut short by stop(): discard
         nlohmann::json j = to_json(r, c_.record_paths);
         const std::lock_guard<std::mutex> lock(mu_);

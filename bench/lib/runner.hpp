@@ -65,7 +65,19 @@ struct RunnerOptions {
   int threads = 1;
   double checkpoint_s = 0.0;  // > 0: call on_checkpoint at most this often while running
   bool quiet = false;
+  // Non-empty (with checkpoint_s > 0): each running cell's planner may keep its progress in
+  // this folder, written every checkpoint_s (progress_file_of); the tag tells sweeps apart.
+  std::string progress_dir, progress_tag;
 };
+
+// The progress file of `cell` under `opt` (none when opt.progress_dir is empty or
+// opt.checkpoint_s is 0): PROGRESS_DIR/<planner>.I<I>.h<h>.s<seed>.<tag>.json.
+ProgressFile progress_file_of(const RunnerOptions& opt, const Cell& cell);
+// A short tag of a sweep's config (a hash of its comparable_config), for progress_tag.
+std::string progress_tag_of(const nlohmann::json& config);
+// Removes the progress files (PATH and PATH.*) of the cells whose results are stored, once a
+// document holding them is written; and the folder itself when it is left empty.
+void remove_progress_files(const RunnerOptions& opt, const std::vector<Cell>& cells, const Results& results);
 
 // Runs every cell whose slot is empty and that lies in `shard`, on `threads` threads.
 // Stops picking cells when TerminationCondition::interrupt_flag() is set; a cell that

@@ -39,10 +39,10 @@ std::uint64_t planner_seed(const Cell& cell) {
   return mix_seed(static_cast<std::uint64_t>(cell.seed), static_cast<std::uint64_t>(cell.gu_count), 0x91A77E5ULL);
 }
 
-RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell) {
+RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell, const ProgressFile& progress) {
   Scenario sc = make_scenario(ch, cell.gu_count, cell.altitude_m, static_cast<std::uint64_t>(cell.seed));
   sc.closed_tour = c.closed_tour;
-  return run_scenario(c, sc, cell);
+  return run_scenario(c, sc, cell, progress);
 }
 
 nlohmann::json gap_json(const RunRecord& r) {
@@ -67,9 +67,10 @@ std::pair<double, nlohmann::json> lower_bound_of(const Scenario& sc, const Bench
 }
 }  // namespace
 
-RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell) {
+RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell, const ProgressFile& progress) {
   auto planner = make_planner(cell.planner);
   planner->set_params(c.planners.contains(cell.planner) ? c.planners.at(cell.planner) : nlohmann::json::object());
+  planner->set_progress_file(progress);
   const TerminationCondition stop;
   const auto t0 = std::chrono::steady_clock::now();
   PlanOutput out = planner->solve(sc, planner_seed(cell), stop);

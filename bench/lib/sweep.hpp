@@ -46,9 +46,10 @@ std::vector<Cell> make_cells(const BenchConfig& c, const std::vector<double>& al
 // Seed of a cell's planner: depends on (seed, I) only, the same for every planner.
 std::uint64_t planner_seed(const Cell& cell);
 
-RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell);
+// `progress`: where the planner may keep its progress (planner.hpp, ProgressFile); none by default.
+RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell, const ProgressFile& progress = {});
 // The same on a given scenario (run_cell builds it from the cell; --instance imports it).
-RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell);
+RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell, const ProgressFile& progress = {});
 // The judging half of run_scenario: replays a planner's output on `sc` and adds the lower
 // bound. bench_all score uses it for paths produced outside the suite.
 RunRecord judge_path(const BenchConfig& c, const Scenario& sc, const Cell& cell, PlanOutput out, double plan_time_s);

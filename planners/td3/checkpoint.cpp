@@ -63,18 +63,20 @@ struct CheckpointAccess {
     else
       f.range("buffer_next", next, 0, capacity - 1);
     R.restore(static_cast<int>(size), static_cast<int>(next));
-    f("buffer_s", R.states());
-    f("buffer_a", R.actions());
-    f("buffer_r", R.rewards());
-    f("buffer_s2", R.next_states());
-    f("buffer_nd", R.not_done());
+    // Version 2 keeps the filled transitions only (a ring fills from slot 0); version 1 the whole ring.
+    const Eigen::Index cols = f.version() >= 2 ? size : capacity;
+    f("buffer_s", R.states().leftCols(cols));
+    f("buffer_a", R.actions().leftCols(cols));
+    f("buffer_r", R.rewards().leftCols(cols));
+    f("buffer_s2", R.next_states().leftCols(cols));
+    f("buffer_nd", R.not_done().leftCols(cols));
   }
 };
 
 namespace {
 
 constexpr char kMagic[] = "UAVVLCTD3";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // the version written; 1 and 2 are read
 
 struct Writer {
   std::ofstream& out;
@@ -102,11 +104,14 @@ struct Writer {
       out.write(reinterpret_cast<const char*>(m.col(c).data()), static_cast<std::streamsize>(sizeof(float) * m.rows()));
   }
   void range(const char*, std::int64_t, std::int64_t, std::int64_t) {}
+  std::uint32_t version() const { return kVersion; }
 };
 
 struct Reader {
   std::ifstream& in;
   const std::string& path;
+  std::uint32_t file_version = kVersion;
+  std::uint32_t version() const { return file_version; }
   std::string where(const std::string& what) const { return "checkpoint " + path + ": " + what; }
   template <class T>
   T raw(const char* what) {
@@ -163,7 +168,9 @@ void load_checkpoint(Td3Agent& agent, const std::string& path, bool with_buffer)
   if (!in.read(magic, sizeof(magic)) || std::memcmp(magic, kMagic, sizeof(magic)) != 0)
     throw InputError("checkpoint " + path + ": not a TD3 checkpoint (bad magic)");
   Reader r{in, path};
-  if (r.raw<std::uint32_t>("version") != kVersion) throw InputError("checkpoint " + path + ": unsupported version");
+  r.file_version = r.raw<std::uint32_t>("version");
+  if (r.file_version != 1 && r.file_version != kVersion)
+    throw InputError("checkpoint " + path + ": unsupported version " + std::to_string(r.file_version));
   Td3Agent loaded = agent;  // read into a copy: a damaged file leaves `agent` as it was
   CheckpointAccess::visit(loaded, r, with_buffer);
   if (in.peek() != std::char_traits<char>::eof()) throw InputError(r.where("trailing bytes after the last item"));

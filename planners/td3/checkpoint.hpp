@@ -7,7 +7,8 @@
 // Format (little-endian): "UAVVLCTD3" magic, u32 version, then every item of the
 // checkpoint visitor (checkpoint.cpp) in order as {u32 name length, name, u8 kind, payload}:
 // kind 0 = int64; kind 1 = float matrix {i64 rows, i64 cols, rows*cols float32 column-major};
-// nothing after the last item.
+// nothing after the last item. Version 2 (written) stores the buffer's filled transitions
+// only, version 1 (still read) its whole capacity.
 #include <string>
 
 #include "planners/td3/td3_agent.hpp"

@@ -20,6 +20,7 @@
 #include "planners/td3/n_step.hpp"
 #include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
+#include "planners/td3/training.hpp"
 
 namespace uavvlc {
 namespace {
@@ -101,14 +102,6 @@ std::vector<int> parse_hidden(const std::string& text, const std::string& field)
   return out;
 }
 
-struct Rollout {
-  Path path;
-  int served = 0;
-  bool complete = false;
-  double distance_m = 0.0;
-  int slots = 0;
-};
-
 // Greedy roll-out of `actor` (no noise) until completion or the step cap.
 Rollout greedy_rollout(const Mlp& actor, PheromoneEnv& env) {
   MlpWorkspace ws;
@@ -139,64 +132,6 @@ float wrap_unit(float a) {
   if (u < 0.0f) u += 2.0f;
   return u - 1.0f;
 }
-
-// Better greedy result: more GUs served, then shorter.
-bool better(const Rollout& a, const Rollout& b) {
-  if (a.served != b.served) return a.served > b.served;
-  return a.distance_m < b.distance_m;
-}
-
-// What one training episode yields: its return, its critics' mean loss, mean Q1 and
-// critic 1's mean gradient norm.
-struct EpisodeStats {
-  double ret = 0.0, critic_loss_sum = 0.0, q_sum = 0.0, grad_norm_sum = 0.0;
-  int updates = 0;
-};
-
-// The per-episode record of a training run, and the greedy evaluations (info.learning_curve).
-struct LearningCurve {
-  nlohmann::json episode = nlohmann::json::array(), episode_return = nlohmann::json::array(),
-                 episode_length = nlohmann::json::array(), served = nlohmann::json::array(),
-                 greedy_eval = nlohmann::json::array();
-  nlohmann::json critic_loss = nlohmann::json::array();  // per-episode mean: diverging critics show here
-  nlohmann::json q_mean = nlohmann::json::array();       // per-episode mean of Q1 over the batches: a drifting critic shows here
-  nlohmann::json critic_grad_norm = nlohmann::json::array();  // per-episode mean, before clipping: scale of grad_clip
-  std::vector<double> returns;
-  std::vector<int> lengths;
-  int first_served_all = -1;
-
-  void add_episode(int ep, const EpisodeStats& st, int length, int served_count) {
-    returns.push_back(st.ret);
-    lengths.push_back(length);
-    episode.push_back(ep);
-    episode_return.push_back(st.ret);
-    episode_length.push_back(length);
-    served.push_back(served_count);
-    critic_loss.push_back(st.updates > 0 ? st.critic_loss_sum / st.updates : 0.0);
-    q_mean.push_back(st.updates > 0 ? st.q_sum / st.updates : 0.0);
-    critic_grad_norm.push_back(st.updates > 0 ? st.grad_norm_sum / st.updates : 0.0);
-  }
-  void add_eval(int ep, const Rollout& r) {
-    greedy_eval.push_back({{"episode", ep}, {"distance_m", r.distance_m}, {"served", r.served}, {"complete", r.complete}});
-    if (r.complete && first_served_all < 0) first_served_all = ep;
-  }
-};
-
-// The best greedy policy seen so far (select = best), and the episode it was evaluated after.
-struct Snapshot {
-  Mlp actor;
-  Rollout rollout;
-  int episode = 0;
-  bool have = false;
-
-  void offer(const Mlp& a, const Rollout& r, int ep) {
-    if (have && !better(r, rollout)) return;
-    actor = a;
-    rollout = r;
-    episode = ep;
-    have = true;
-  }
-};
 
 // A one-line progress bar on stderr, about 100 updates per run, only when stderr is a terminal.
 class ProgressBar {
@@ -243,6 +178,9 @@ class Td3Planner final : public Planner {
                       VecF& a) const;
   EpisodeStats train_episode(const Scenario& sc, PheromoneEnv& env, Td3Agent& agent, Rng& explore, int ep,
                              long long& transitions) const;
+  bool train(const Scenario& sc, PheromoneEnv& env, PheromoneEnv& eval_env, TrainingState& st,
+             const TerminationCondition& stop, const nlohmann::json& fingerprint) const;
+  nlohmann::json fingerprint(const Scenario& sc, std::uint64_t seed) const;
   nlohmann::json info_json(const LearningCurve& curve, Td3Agent& agent, const PheromoneEnv& env, int episodes_run,
                            double train_s, const Snapshot& best, const Rollout& final_r) const;
 
@@ -420,44 +358,70 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
   return st;
 }
 
+// What a progress file must have been written for: this planner, its parameters in force
+// (the progress bar aside), the scenario and the seed.
+nlohmann::json Td3Planner::fingerprint(const Scenario& sc, std::uint64_t seed) const {
+  nlohmann::json params = this->params();
+  params.erase("progress");
+  return {{"planner", name()}, {"params", params}, {"scenario", sc}, {"seed", seed}};
+}
+
+// Algorithm 1's outer loop from st.episode on, with a greedy evaluation every eval_every
+// episodes; the progress file, if any, is written every every_s seconds and when stopped.
+// Returns true when stopped before the last episode.
+bool Td3Planner::train(const Scenario& sc, PheromoneEnv& env, PheromoneEnv& eval_env, TrainingState& st,
+                       const TerminationCondition& stop, const nlohmann::json& fingerprint) const {
+  using clock = std::chrono::steady_clock;
+  const ProgressFile& pf = progress_file();
+  const auto t0 = clock::now();
+  auto last_save = t0;
+  const double elapsed_before = st.elapsed_s;
+  int saved_at = st.episode;  // a save at this episode count exists (or nothing to save yet)
+  const auto save = [&] {
+    st.elapsed_s = elapsed_before + std::chrono::duration<double>(clock::now() - t0).count();
+    save_progress(st, pf.path, fingerprint);
+    saved_at = st.episode;
+    last_save = clock::now();
+  };
+  const ProgressBar bar(o_.progress, name(), sc.gu_count(), o_.episodes);
+  while (st.episode < o_.episodes) {
+    if (stop()) {
+      if (!pf.path.empty() && saved_at != st.episode) save();
+      return true;
+    }
+    const int ep = st.episode;
+    const EpisodeStats es = train_episode(sc, env, st.agent, st.explore, ep, st.transitions);
+    st.curve.add_episode(ep + 1, es, env.steps(), env.mission().served_count());
+    if ((ep + 1) % o_.eval_every == 0 || ep + 1 == o_.episodes) {
+      const Rollout r = greedy_rollout(st.agent.actor(), eval_env);
+      st.curve.add_eval(ep + 1, r);
+      st.best.offer(st.agent.actor(), r, ep + 1);
+    }
+    ++st.episode;
+    bar.update(st.episode, es.ret, env.mission().served_count(), st.best.rollout);
+    if (!pf.path.empty() && std::chrono::duration<double>(clock::now() - last_save).count() >= pf.every_s) save();
+  }
+  st.elapsed_s = elapsed_before + std::chrono::duration<double>(clock::now() - t0).count();
+  return false;
+}
+
 PlanOutput Td3Planner::solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Td3Hyper h = hyper();
   const EnvOptions e = environment();
   PheromoneEnv env(sc, e.reward, e.step_cap, e.encoding), eval_env(sc, e.reward, e.step_cap, e.encoding);
-  Td3Agent agent(env.state_dim(), env.action_dim(), h, mix_seed(seed, 0xA6E));
-  Rng explore(mix_seed(seed, 0xE8));
-  LearningCurve curve;
-  Snapshot best{agent.actor(), {}, 0, false};
-  long long transitions = 0;
-  int ep = 0;
-  bool stopped = false;
-  {
-    const ProgressBar bar(o_.progress, name(), sc.gu_count(), o_.episodes);
-    for (; ep < o_.episodes; ++ep) {
-      if (stop()) {
-        stopped = true;
-        break;
-      }
-      const EpisodeStats st = train_episode(sc, env, agent, explore, ep, transitions);
-      curve.add_episode(ep + 1, st, env.steps(), env.mission().served_count());
-      if ((ep + 1) % o_.eval_every == 0 || ep + 1 == o_.episodes) {
-        const Rollout r = greedy_rollout(agent.actor(), eval_env);
-        curve.add_eval(ep + 1, r);
-        best.offer(agent.actor(), r, ep + 1);
-      }
-      bar.update(ep + 1, st.ret, env.mission().served_count(), best.rollout);
-    }
-  }
-  const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  TrainingState st{Td3Agent(env.state_dim(), env.action_dim(), hyper(), mix_seed(seed, 0xA6E)),
+                   Rng(mix_seed(seed, 0xE8))};
+  st.best = {st.agent.actor(), {}, 0, false};
+  const nlohmann::json fp = fingerprint(sc, seed);
+  if (!progress_file().path.empty()) load_progress(st, progress_file().path, fp);
+  const bool stopped = train(sc, env, eval_env, st, stop, fp);
 
-  const Rollout final_r = greedy_rollout(agent.actor(), eval_env);
-  best.offer(agent.actor(), final_r, ep);
-  const Rollout& chosen = o_.select == Select::best ? best.rollout : final_r;
+  const Rollout final_r = greedy_rollout(st.agent.actor(), eval_env);
+  st.best.offer(st.agent.actor(), final_r, st.episode);
+  const Rollout& chosen = o_.select == Select::best ? st.best.rollout : final_r;
   PlanOutput out;
   out.path = chosen.path;
   out.status = stopped ? PlanStatus::timeout : chosen.complete ? PlanStatus::exact : PlanStatus::approximate;
-  out.info = info_json(curve, agent, env, ep, train_s, best, final_r);
+  out.info = info_json(st.curve, st.agent, env, st.episode, st.elapsed_s, st.best, final_r);
   return out;
 }
 
