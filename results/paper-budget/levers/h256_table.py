@@ -5,10 +5,10 @@ td3 (64x64), aco-rrt, aco-rrt-raw and cetsp on the same scenarios, paired by (I,
     /usr/bin/python3 results/paper-budget/levers/h256_table.py
 
 Reads (paths relative to this file): hidden256.json (seeds 1..3), hidden256_s10/sK.json
-(256x256 td3 and the baselines at seed K = 4..9: `--seeds 10 --shard K/10` runs seed K),
+(256x256 td3 and the baselines at seed K = 4..10: `--seeds 10 --shard K/10` runs seed K),
 ../../main.json (the baselines at seeds 1..3), the default td3 from
 ../../td3_torch/td3_cpp_e300.json (I = 10, 30, seeds 1..5), td3_cpp_e300_I20_s10.json (I = 20,
-seeds 1..10) and hidden256_s10/td3_64_sK.json (I = 10, 30, seed K = 6..9). Differences are means over seeds of the per-seed relative difference, over
+seeds 1..10) and hidden256_s10/td3_64_sK.json (I = 10, 30, seed K = 6..10). Differences are means over seeds of the per-seed relative difference, over
 the seeds where both sides served every GU."""
 import glob, json, os, statistics, sys
 
