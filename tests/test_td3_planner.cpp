@@ -249,8 +249,9 @@ TEST(Td3Planner, AProgressFileOfAnotherRunOrDamagedIsRefusedNamingIt) {
   std::filesystem::remove_all(dir);
   const std::string file = (dir / "run.json").string();
   p->set_progress_file({file, 0.0});
-  p->solve(sc, 7, TerminationCondition());  // leaves the state after the last episode
+  p->solve(sc, 7, TerminationCondition());  // saves after every episode but the last
   ASSERT_TRUE(std::filesystem::exists(file));
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(file)).at("episode"), cfg.at("episodes").get<int>() - 1);
   using ::testing::HasSubstr;
   EXPECT_THAT([&] { p->solve(sc, 8, TerminationCondition()); },
               ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr(file), HasSubstr("another run"))));

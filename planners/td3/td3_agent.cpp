@@ -68,8 +68,8 @@ Td3Agent::Td3Agent(int state_dim, int action_dim, const Td3Hyper& h, std::uint64
   replay_.reserve_batch(B);
   actor_.prepare(ws_act1_, 1);
   actor_.prepare(ws_actor_, B);
-  actor_.prepare(ws_actor_target_, B);
-  for (auto* ws : {&ws_critic1_, &ws_critic2_, &ws_critic1_target_, &ws_critic2_target_}) critic1_.prepare(*ws, B);
+  critic1_.prepare(ws_critic1_, B);
+  critic1_.prepare(ws_critic2_, B);
   next_action_.resize(action_dim_, B);
   target_Q_.resize(1, B);
   dLoss_dQ_.resize(1, B);
@@ -94,14 +94,14 @@ void Td3Agent::update() {
   Rng rng(mix_seed(seed_, static_cast<std::uint64_t>(updates_), 0x7D3));
   ++updates_;
   replay_.sample(rng, batch_);
-  // Inputs read in place: the actors read the batch's states, critic 2 (and its target)
-  // the [s, a] input that critic_input() writes into critic 1's workspace.
-  ws_actor_target_.input = &batch_.next_state;
-  ws_actor_.input = &batch_.state;
-  ws_critic2_target_.input = &ws_critic1_target_.act[0];
+  // Each target network computes in its online network's workspace: its activations are
+  // dead once target_Q is formed, so it needs no buffers of its own. Inputs are read in
+  // place: the actors read the batch's states, critic 2 the input critic_input() writes
+  // into critic 1's workspace.
   ws_critic2_.input = &ws_critic1_.act[0];
   // Target: next_action = clip(pi'(s') + clip(N(0, 0.2), -0.5, 0.5), -1, 1).
-  next_action_ = actor_target_.forward(ws_actor_target_);
+  ws_actor_.input = &batch_.next_state;
+  next_action_ = actor_target_.forward(ws_actor_);
   smooth_target_action(next_action_, rng, h_.policy_noise, h_.noise_clip);
   compute_target_Q();
   critic_step();
@@ -114,9 +114,9 @@ void Td3Agent::update() {
 }
 
 void Td3Agent::compute_target_Q() {
-  critic_input(ws_critic1_target_, batch_.next_state, next_action_);
-  const MatF& target_Q1 = critic1_target_.forward(ws_critic1_target_);
-  const MatF& target_Q2 = critic2_target_.forward(ws_critic2_target_);
+  critic_input(ws_critic1_, batch_.next_state, next_action_);
+  const MatF& target_Q1 = critic1_target_.forward(ws_critic1_);  // in two workspaces: both outputs are read below
+  const MatF& target_Q2 = critic2_target_.forward(ws_critic2_);
   clipped_double_q_target(batch_.reward, batch_.not_done, h_.gamma, target_Q1, target_Q2, target_Q_);
 }
 
@@ -147,6 +147,7 @@ void Td3Agent::critic_step() {
 // and only the action rows of dL/d(input) are computed.
 void Td3Agent::actor_step() {
   const float inv_B = 1.0f / static_cast<float>(h_.batch);
+  ws_actor_.input = &batch_.state;
   ws_critic1_.act[0].bottomRows(action_dim_) = actor_.forward(ws_actor_);
   critic1_.forward(ws_critic1_);
   dLoss_dQ_.setConstant(-inv_B);

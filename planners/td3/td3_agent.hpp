@@ -94,7 +94,7 @@ class Td3Agent {
   // Preallocated batch buffers.
   Batch batch_;
   MlpWorkspace ws_act1_;  // batch of 1, for act()
-  MlpWorkspace ws_actor_, ws_actor_target_, ws_critic1_, ws_critic2_, ws_critic1_target_, ws_critic2_target_;
+  MlpWorkspace ws_actor_, ws_critic1_, ws_critic2_;  // shared by each network and its target
   MatF next_action_, target_Q_, dLoss_dQ_, dLoss_daction_;
 };
 

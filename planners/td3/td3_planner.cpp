@@ -399,7 +399,10 @@ bool Td3Planner::train(const Scenario& sc, PheromoneEnv& env, PheromoneEnv& eval
     }
     ++st.episode;
     bar.update(st.episode, es.ret, env.mission().served_count(), st.best.rollout);
-    if (!pf.path.empty() && std::chrono::duration<double>(clock::now() - last_save).count() >= pf.every_s) save();
+    // No save after the last episode: the finished training is about to be returned.
+    if (!pf.path.empty() && st.episode < o_.episodes &&
+        std::chrono::duration<double>(clock::now() - last_save).count() >= pf.every_s)
+      save();
   }
   st.elapsed_s = elapsed_before + std::chrono::duration<double>(clock::now() - t0).count();
   return false;
