@@ -57,6 +57,33 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# libxsmm (Debian's libxsmm-dev): JIT-compiled small products for the TD3 networks, used
+# only where they give the bits of planners/td3/gemm.hpp's kernels (gemm.hpp says how).
+# Optional: without it the kernels alone run, with the same results. Off in the sanitizer
+# and fuzz builds, which cannot see into JIT-compiled code.
+if(UAVVLC_SANITIZE OR UAVVLC_TSAN OR UAVVLC_FUZZ)
+  set(_uavvlc_xsmm_default OFF)
+else()
+  set(_uavvlc_xsmm_default ON)
+endif()
+option(UAVVLC_XSMM "Use libxsmm for the TD3 products where it is bit for bit the same" ${_uavvlc_xsmm_default})
+set(UAVVLC_TD3_KERNELS "uavvlc gemm")
+if(UAVVLC_XSMM)
+  find_package(PkgConfig)
+  if(PKG_CONFIG_FOUND)
+    pkg_check_modules(XSMM IMPORTED_TARGET libxsmm)
+  endif()
+  # The BLAS stubs libxsmm refers to (no BLAS is linked), after libxsmm: static libraries.
+  find_library(XSMM_NOBLAS_LIBRARY xsmmnoblas HINTS ${XSMM_LIBRARY_DIRS})
+  if(XSMM_FOUND AND NOT XSMM_NOBLAS_LIBRARY)
+    set(XSMM_FOUND FALSE)
+  endif()
+  if(XSMM_FOUND)
+    set(UAVVLC_TD3_KERNELS "uavvlc gemm + libxsmm ${XSMM_VERSION} where bit-identical")
+  else()
+    message(STATUS "libxsmm not found (Debian: libxsmm-dev): the TD3 products use gemm.hpp's kernels alone")
+  endif()
+endif()
 
 # Build facts recorded in every bench JSON `config.build` (bench/build_info.hpp.in).
 set(UAVVLC_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
@@ -93,6 +120,10 @@ add_library(uavvlc_planners STATIC ${UAVVLC_PLANNER_SRC})
 target_include_directories(uavvlc_planners PUBLIC ${CMAKE_SOURCE_DIR} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(uavvlc_planners PUBLIC uavvlc_env Eigen3::Eigen ${OMPL_LIBRARIES}
   Boost::serialization Boost::filesystem Boost::system Threads::Threads)
+if(XSMM_FOUND)
+  target_compile_definitions(uavvlc_planners PRIVATE UAVVLC_XSMM)
+  target_link_libraries(uavvlc_planners PUBLIC PkgConfig::XSMM ${XSMM_NOBLAS_LIBRARY})
+endif()
 
 # bench/: wiring (sweep, JSON, tables) as a library so tests can drive it.
 file(GLOB UAVVLC_BENCH_SRC CONFIGURE_DEPENDS bench/lib/*.cpp)

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <tuple>
 #include <utility>
 
 #include "env/rng.hpp"
 #include "planners/td3/gemm.hpp"
 #include "planners/td3/mlp.hpp"
+#include "planners/td3/td3_agent.hpp"
 
 using namespace uavvlc;
 using namespace uavvlc::td3;
@@ -112,4 +114,42 @@ TEST(Td3Gemm, NarrowOutputsGiveTheSameBitsWhetherColumnsAreSummedTogetherOrAlone
         gemm::product(m, 1, k, {A.data(), k, 1}, {B.data() + j * k, 1, k}, {alone.data() + j * m, 1, m}, e);
       EXPECT_EQ(together, alone) << m << " x 41 x " << k;
     }
+}
+
+// libxsmm (when built with it) must change times, never results: TD3 updates at the
+// default 64x64 and at 256x256 give the same bits with the library on and off, and the
+// library really ran (its kernels for these shapes are kept only when bit-identical).
+TEST(Td3Gemm, TheLibraryChangesNoBitOfATd3Update) {
+  if (!gemm::has_library()) GTEST_SKIP() << "built without libxsmm";
+  for (const int hidden : {64, 256}) {
+    Td3Hyper h;
+    h.actor_hidden = h.critic_hidden = {hidden, hidden};
+    h.batch = 64;
+    h.learning_starts = 100;
+    h.buffer_capacity = 1000;
+    std::vector<std::vector<MatF>> weights;
+    for (const bool on : {true, false}) {
+      const bool before = gemm::use_library(on);
+      const std::int64_t ran = gemm::library_products();
+      Td3Agent agent(72, 2, h, 5);
+      Rng rng(9);
+      for (int t = 0; t < 200; ++t) {
+        VecF s(72), a(2), s2(72);
+        for (int i = 0; i < 72; ++i) s(i) = static_cast<float>(rng.normal()), s2(i) = static_cast<float>(rng.normal());
+        a << static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1));
+        agent.remember(s, a, static_cast<float>(rng.normal()), s2, t % 50 == 49);
+        if (agent.ready()) agent.update();
+      }
+      gemm::use_library(before);
+      EXPECT_EQ(gemm::library_products() > ran, on) << "hidden " << hidden << ": library " << (on ? "on" : "off");
+      std::vector<MatF> w;
+      for (const Mlp* net : {&agent.actor(), &agent.critic1(), &agent.critic2()})
+        for (const MatF& W : net->W()) w.push_back(W);
+      weights.push_back(w);
+    }
+    ASSERT_EQ(weights[0].size(), weights[1].size());
+    for (std::size_t i = 0; i < weights[0].size(); ++i)
+      EXPECT_EQ(std::memcmp(weights[0][i].data(), weights[1][i].data(), sizeof(float) * weights[0][i].size()), 0)
+          << "hidden " << hidden << ", layer " << i;
+  }
 }

@@ -5,7 +5,8 @@
 //  BM_Td3Update        one TD3 update (critic step plus, every other call, the actor step
 //                      and soft targets) at batch 256 with the I = 30 state of the default
 //                      encoding (2 * 30 + 3 + 3 * 3 = 72 floats), hidden 64x64 and 256x256,
-//                      with its FLOP rate (counted from the layer shapes, td3_update_flops).
+//                      with its FLOP rate (counted from the layer shapes, td3_update_flops);
+//                      args: hidden, replay capacity, libxsmm on (1) or off (0).
 //  BM_Transpose        W^T of a layer's weights (rows x cols), made before each backward.
 //  BM_Product          one layer product alone on hot caches (m x n x k, forward W X with
 //                      bias and ReLU, or the weight gradient G X^T): the kernels' own rate.
@@ -13,6 +14,9 @@
 //                      on the I = 30 scenario (the allocator sees the interleaving).
 //  BM_PheromoneEnvStep one environment slot alone.
 #include <benchmark/benchmark.h>
+
+#include <array>
+#include <vector>
 
 #include "env/channel.hpp"
 #include "env/rng.hpp"
@@ -79,8 +83,33 @@ BENCHMARK(BM_FmaPeak)->Unit(benchmark::kMillisecond);
 // (a full buffer of random transitions: 4096 fits the caches, so it prices the gather from
 // memory; 100,000 as the PyTorch peer; 1,000,000 the td3 planners' default, whose gather
 // from 272-592 MB pays for TLB misses).
+// The last argument of BM_Td3Update and BM_Product: 1 = libxsmm's kernels where they give
+// the same bits (gemm.hpp), 0 = gemm.hpp's kernels alone. The 1 rows exist in a build with
+// libxsmm only; run with --benchmark_enable_random_interleaving to compare them in one process.
+template <std::size_t N>
+void with_library_rows(benchmark::internal::Benchmark* b, const std::vector<std::array<std::int64_t, N>>& rows) {
+  for (const auto& row : rows)
+    for (const int lib : {0, 1}) {
+      if (lib == 1 && !gemm::has_library()) continue;
+      std::vector<std::int64_t> args(row.begin(), row.end());
+      args.push_back(lib);
+      b->Args(args);
+    }
+}
+
+// Switches the library as a benchmark asks, and back when it ends.
+class LibrarySetting {
+ public:
+  explicit LibrarySetting(std::int64_t arg) : before_(gemm::use_library(arg != 0)) {}
+  ~LibrarySetting() { gemm::use_library(before_); }
+
+ private:
+  bool before_;
+};
+
 static void BM_Td3Update(benchmark::State& st) {
   const int hidden = static_cast<int>(st.range(0));
+  const LibrarySetting library(st.range(2));
   Td3Hyper h = bench_hyper(hidden);
   h.buffer_capacity = static_cast<int>(st.range(1));
   Td3Agent agent(kStateDim, kActionDim, h, 1);
@@ -94,10 +123,9 @@ static void BM_Td3Update(benchmark::State& st) {
   st.counters["MFLOP_per_update"] = per_update * 1e-6;
 }
 BENCHMARK(BM_Td3Update)
-    ->Args({64, 4096})
-    ->Args({64, 100000})
-    ->Args({64, 1000000})
-    ->Args({256, 100000})
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      with_library_rows<2>(b, {{64, 4096}, {64, 100000}, {64, 1000000}, {256, 100000}});
+    })
     ->Unit(benchmark::kMicrosecond);
 
 // The transposed copy of a layer's weights (out x in) that the backward pass multiplies by.
@@ -120,11 +148,13 @@ BENCHMARK(BM_Transpose)->Args({64, 74})->Args({64, 64})->Args({256, 74})->Args({
 static void BM_Product(benchmark::State& st) {
   const int m = static_cast<int>(st.range(0)), n = static_cast<int>(st.range(1)), k = static_cast<int>(st.range(2));
   const bool forward = st.range(3) == 0;
+  const LibrarySetting library(st.range(4));
   MatF A = MatF::Random(m, k), B = forward ? MatF::Random(k, n) : MatF::Random(n, k), C(m, n);
   VecF bias = VecF::Random(m);
   const gemm::Operand b = forward ? gemm::Operand{B.data(), 1, k} : gemm::Operand{B.data(), n, 1};
   gemm::Epilogue e;
   if (forward) e.bias = bias.data(), e.relu = true;
+  gemm::product(m, n, k, {A.data(), 1, m}, b, {C.data(), 1, m}, e);  // the library's kernel is made here
   for (auto _ : st) {
     gemm::product(m, n, k, {A.data(), 1, m}, b, {C.data(), 1, m}, e);
     benchmark::DoNotOptimize(C.data());
@@ -134,13 +164,11 @@ static void BM_Product(benchmark::State& st) {
   st.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Product)
-    ->ArgNames({"m", "n", "k", "dW"})
-    ->Args({64, 256, 74, 0})
-    ->Args({64, 256, 64, 0})
-    ->Args({64, 64, 256, 1})
-    ->Args({64, 74, 256, 1})
-    ->Args({256, 256, 256, 0})
-    ->Args({256, 256, 256, 1})
+    ->ArgNames({"m", "n", "k", "dW", "lib"})
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      with_library_rows<4>(b, {{64, 256, 74, 0}, {64, 256, 64, 0}, {64, 64, 256, 1}, {64, 74, 256, 1},
+                            {256, 256, 256, 0}, {256, 256, 256, 1}});
+    })
     ->Unit(benchmark::kMicrosecond);
 
 static void BM_Td3TrainingStep(benchmark::State& st) {

@@ -1,7 +1,14 @@
 #include "planners/td3/gemm.hpp"
 
+#include <atomic>
+#include <cstdint>
 #include <cstring>
 #include <utility>
+#include <vector>
+
+#if defined(UAVVLC_XSMM)
+#include <libxsmm.h>
+#endif
 
 namespace uavvlc::td3::gemm {
 namespace {
@@ -204,13 +211,105 @@ void scalar(int m, int n, int k, const Operand& A, const Operand& B, const Outpu
     }
 }
 
+#if defined(UAVVLC_XSMM)
+std::atomic<bool> g_library{true};
+thread_local std::int64_t t_library_products = 0;
+
+// The epilogue of finish() as a pass over a C the library wrote: the same operations in
+// the same order on each element.
+void epilogue_pass(int m, int n, const Output& C, const Epilogue& e) {
+  if (!e.bias && !e.relu && !e.mask) return;
+  for (int j = 0; j < n; ++j) {
+    float* c = C.data + static_cast<std::ptrdiff_t>(j) * C.col_stride;
+    const float* mask = e.mask ? e.mask + static_cast<std::ptrdiff_t>(j) * C.col_stride : nullptr;
+    for (int i = 0; i < m; ++i) {  // one pass: the loop-invariant tests are hoisted out by the compiler
+      float x = c[i];
+      if (e.bias) x += e.bias[i];
+      if (e.relu) x = x > 0.0f ? x : 0.0f;
+      if (mask) x = mask[i] > 0.0f ? x : 0.0f;
+      c[i] = x;
+    }
+  }
+}
+
+// One shape and layout of C = A B (A and C column-major; B column-major or, with
+// trans_b, its transpose), and the library's kernel for it, or none.
+struct LibraryKernel {
+  int m, n, k;
+  std::ptrdiff_t lda, ldb, ldc;
+  bool trans_b;
+  libxsmm_smmfunction f;
+};
+
+// Fills x with a fixed pseudo-random sequence in [-1, 1).
+void fill_probe(std::vector<float>& x, std::uint32_t state) {
+  for (float& v : x) {
+    state = state * 1664525u + 1013904223u;
+    v = static_cast<float>(state >> 8) * (2.0f / 16777216.0f) - 1.0f;
+  }
+}
+
+// The library's kernel for a shape, kept only if it gives the bits of by_rows on a
+// probe product (each element one FMA chain over the sum in order): then results are
+// the same with and without the library, on every machine.
+libxsmm_smmfunction verified_kernel(const LibraryKernel& s) {
+  const libxsmm_blasint m = s.m, n = s.n, k = s.k, lda = s.lda, ldb = s.ldb, ldc = s.ldc;
+  const float alpha = 1.0f, beta = 0.0f;
+  const int flags = s.trans_b ? LIBXSMM_GEMM_FLAG_TRANS_B : LIBXSMM_GEMM_FLAG_NONE;
+  const libxsmm_smmfunction f = libxsmm_smmdispatch(m, n, k, &lda, &ldb, &ldc, &alpha, &beta, &flags, nullptr);
+  if (!f) return nullptr;
+  std::vector<float> a(static_cast<std::size_t>(s.lda) * s.k), b(static_cast<std::size_t>(s.ldb) * (s.trans_b ? s.k : s.n));
+  std::vector<float> ours(static_cast<std::size_t>(s.ldc) * s.n), theirs(ours.size());
+  fill_probe(a, 1u);
+  fill_probe(b, 2u);
+  const Operand B = s.trans_b ? Operand{b.data(), s.ldb, 1} : Operand{b.data(), 1, s.ldb};
+  by_rows(s.m, s.n, s.k, {a.data(), 1, s.lda}, B, {ours.data(), 1, s.ldc}, {});
+  f(a.data(), b.data(), theirs.data());
+  for (int j = 0; j < s.n; ++j)
+    if (std::memcmp(&ours[static_cast<std::size_t>(j) * s.ldc], &theirs[static_cast<std::size_t>(j) * s.ldc],
+                    sizeof(float) * s.m) != 0)
+      return nullptr;
+  return f;
+}
+
+// C = epilogue(A B) by the library when the layout suits it and its kernel for this
+// shape was verified; false: by_rows must do it. Each thread keeps its own table (a
+// network has a few shapes), so the lookup takes no lock.
+bool by_library(int m, int n, int k, const Operand& A, const Operand& B, const Output& C, const Epilogue& e) {
+  if (!g_library.load(std::memory_order_relaxed) || C.row_stride != 1 || k <= 0) return false;
+  const bool trans_b = B.col_stride == 1 && B.row_stride != 1;
+  if (!trans_b && B.row_stride != 1) return false;
+  const LibraryKernel key{m, n, k, A.col_stride, trans_b ? B.row_stride : B.col_stride, C.col_stride, trans_b, nullptr};
+  thread_local std::vector<LibraryKernel> table;
+  const LibraryKernel* hit = nullptr;
+  for (const LibraryKernel& t : table)
+    if (t.m == m && t.n == n && t.k == k && t.lda == key.lda && t.ldb == key.ldb && t.ldc == key.ldc &&
+        t.trans_b == trans_b)
+      hit = &t;
+  if (!hit) {
+    LibraryKernel fresh = key;
+    fresh.f = verified_kernel(key);
+    table.push_back(fresh);
+    hit = &table.back();
+  }
+  if (!hit->f) return false;
+  hit->f(A.data, B.data, C.data);
+  epilogue_pass(m, n, C, e);
+  ++t_library_products;
+  return true;
+}
+#endif
+
 }  // namespace
 
 void product(int m, int n, int k, Operand A, Operand B, Output C, Epilogue e) {
   if (m <= 0 || n <= 0) return;
-  if (m >= kWidth && A.row_stride == 1)
+  if (m >= kWidth && A.row_stride == 1) {
+#if defined(UAVVLC_XSMM)
+    if (by_library(m, n, k, A, B, C, e)) return;
+#endif
     by_rows(m, n, k, A, B, C, e);
-  else if (n >= kWidth && B.col_stride == 1 && !e.bias && !e.relu && !e.mask)  // C^T = B^T A^T
+  } else if (n >= kWidth && B.col_stride == 1 && !e.bias && !e.relu && !e.mask)  // C^T = B^T A^T
     by_rows(n, m, k, {B.data, B.col_stride, B.row_stride}, {A.data, A.col_stride, A.row_stride},
             {C.data, C.col_stride, C.row_stride}, e);
   else if (A.col_stride == 1 && B.row_stride == 1)
@@ -234,5 +333,30 @@ void transpose(int rows, int cols, const float* src, float* dst) {
 }
 
 int vector_width() { return kWidth; }
+
+bool use_library(bool on) {
+#if defined(UAVVLC_XSMM)
+  return g_library.exchange(on);
+#else
+  (void)on;
+  return false;
+#endif
+}
+
+std::int64_t library_products() {
+#if defined(UAVVLC_XSMM)
+  return t_library_products;
+#else
+  return 0;
+#endif
+}
+
+bool has_library() {
+#if defined(UAVVLC_XSMM)
+  return true;
+#else
+  return false;
+#endif
+}
 
 }  // namespace uavvlc::td3::gemm

@@ -10,6 +10,7 @@
 // The summation order depends only on the shapes, the strides and the vector width
 // the library was compiled for: the same build gives the same bits on every run.
 #include <cstddef>
+#include <cstdint>
 
 namespace uavvlc::td3::gemm {
 
@@ -42,5 +43,16 @@ void transpose(int rows, int cols, const float* src, float* dst);
 // The vector width (floats) the kernels were compiled for: 16 with AVX-512, 8 with
 // AVX, 4 otherwise.
 int vector_width();
+
+// With libxsmm (a build with UAVVLC_XSMM), a product whose A and C are column-major
+// and whose B is column-major or transposed runs libxsmm's kernel for its shape, JIT-compiled
+// for the running CPU, when that kernel reproduces this library's kernel bit for bit on a
+// probe product (checked once per shape and thread); otherwise, and for every other
+// product, the kernels here. So the library changes times, never results.
+bool has_library();
+// Switches the library on or off (on by default); returns the previous setting.
+bool use_library(bool on);
+// How many products the library has run on the calling thread.
+std::int64_t library_products();
 
 }  // namespace uavvlc::td3::gemm
