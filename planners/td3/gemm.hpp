@@ -3,7 +3,8 @@
 // few hundred rows, a batch of a few hundred columns): register-tiled kernels that
 // keep a block of the result in vector registers and stream one operand column at a
 // time. They allocate nothing (Eigen's general product puts its packing blocks on the
-// heap once they exceed EIGEN_STACK_ALLOCATION_LIMIT, which 256-wide layers do).
+// heap once they exceed EIGEN_STACK_ALLOCATION_LIMIT, which 256-wide layers do); with
+// libxsmm (below), the first product of each shape on a thread makes its kernel once.
 //
 // Every product is C(i, j) = sum_p A(i, p) B(p, j) (+ bias(i), then ReLU if asked)
 // over float data with explicit strides, so one kernel serves W X, G X^T and W^T G.

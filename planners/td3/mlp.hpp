@@ -6,7 +6,8 @@
 // Speed: all batch buffers live in an MlpWorkspace that is sized once per batch size
 // (Eigen's resize to the same size does not allocate), and the layer products are
 // gemm::product's register-tiled kernels (gemm.hpp), which allocate nothing at any
-// width, so a training step allocates nothing. The bias and the ReLU are applied as
+// width, so a training step allocates nothing (with libxsmm: after the first update,
+// which makes a kernel per shape). The bias and the ReLU are applied as
 // each product's tile is stored.
 #include <cstdint>
 #include <vector>
