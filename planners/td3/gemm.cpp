@@ -234,10 +234,14 @@ void epilogue_pass(int m, int n, const Output& C, const Epilogue& e) {
 
 // One shape and layout of C = A B (A and C column-major; B column-major or, with
 // trans_b, its transpose), and the library's kernel for it, or none.
-struct LibraryKernel {
+struct Layout {
   int m, n, k;
   std::ptrdiff_t lda, ldb, ldc;
   bool trans_b;
+  bool operator==(const Layout&) const = default;
+};
+struct LibraryKernel {
+  Layout layout;
   libxsmm_smmfunction f;
 };
 
@@ -252,7 +256,7 @@ void fill_probe(std::vector<float>& x, std::uint32_t state) {
 // The library's kernel for a shape, kept only if it gives the bits of by_rows on a
 // probe product (each element one FMA chain over the sum in order): then results are
 // the same with and without the library, on every machine.
-libxsmm_smmfunction verified_kernel(const LibraryKernel& s) {
+libxsmm_smmfunction verified_kernel(const Layout& s) {
   const libxsmm_blasint m = s.m, n = s.n, k = s.k, lda = s.lda, ldb = s.ldb, ldc = s.ldc;
   const float alpha = 1.0f, beta = 0.0f;
   const int flags = s.trans_b ? LIBXSMM_GEMM_FLAG_TRANS_B : LIBXSMM_GEMM_FLAG_NONE;
@@ -279,17 +283,16 @@ bool by_library(int m, int n, int k, const Operand& A, const Operand& B, const O
   if (!g_library.load(std::memory_order_relaxed) || C.row_stride != 1 || k <= 0) return false;
   const bool trans_b = B.col_stride == 1 && B.row_stride != 1;
   if (!trans_b && B.row_stride != 1) return false;
-  const LibraryKernel key{m, n, k, A.col_stride, trans_b ? B.row_stride : B.col_stride, C.col_stride, trans_b, nullptr};
+  const Layout key{m, n, k, A.col_stride, trans_b ? B.row_stride : B.col_stride, C.col_stride, trans_b};
   thread_local std::vector<LibraryKernel> table;
   const LibraryKernel* hit = nullptr;
   for (const LibraryKernel& t : table)
-    if (t.m == m && t.n == n && t.k == k && t.lda == key.lda && t.ldb == key.ldb && t.ldc == key.ldc &&
-        t.trans_b == trans_b)
+    if (t.layout == key) {
       hit = &t;
+      break;
+    }
   if (!hit) {
-    LibraryKernel fresh = key;
-    fresh.f = verified_kernel(key);
-    table.push_back(fresh);
+    table.push_back({key, verified_kernel(key)});
     hit = &table.back();
   }
   if (!hit->f) return false;
