@@ -108,16 +108,28 @@ else()
 endif()
 configure_file(bench/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
 
-# env/: the VLC environment. Knows nothing of planners.
+# The layers, lowest first (docs/architecture.md); a layer includes only those below it,
+# which tools/check_layers.py checks over every source file (the `layers` test).
+# util/: errors, text parsing, atomic files, the portable random generator.
+file(GLOB UAVVLC_UTIL_SRC CONFIGURE_DEPENDS util/*.cpp)
+add_library(uavvlc_util STATIC ${UAVVLC_UTIL_SRC})
+target_include_directories(uavvlc_util PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(uavvlc_util PUBLIC nlohmann_json::nlohmann_json)
+
+# geom/: plane geometry, visiting orders and tours through disks. Knows nothing of the VLC model.
+file(GLOB UAVVLC_GEOM_SRC CONFIGURE_DEPENDS geom/*.cpp)
+add_library(uavvlc_geom STATIC ${UAVVLC_GEOM_SRC})
+target_link_libraries(uavvlc_geom PUBLIC uavvlc_util)
+
+# env/: the VLC model (parameters, channel, scenario, mission simulator). Knows nothing of planners.
 file(GLOB UAVVLC_ENV_SRC CONFIGURE_DEPENDS env/*.cpp)
 add_library(uavvlc_env STATIC ${UAVVLC_ENV_SRC})
-target_include_directories(uavvlc_env PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(uavvlc_env PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(uavvlc_env PUBLIC uavvlc_geom)
 
 # planners/: one folder per family, every .cpp found here. Registry in planners/registry.cpp.
 file(GLOB_RECURSE UAVVLC_PLANNER_SRC CONFIGURE_DEPENDS planners/*.cpp)
 add_library(uavvlc_planners STATIC ${UAVVLC_PLANNER_SRC})
-target_include_directories(uavvlc_planners PUBLIC ${CMAKE_SOURCE_DIR} ${OMPL_INCLUDE_DIRS})
+target_include_directories(uavvlc_planners SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(uavvlc_planners PUBLIC uavvlc_env Eigen3::Eigen ${OMPL_LIBRARIES}
   Boost::serialization Boost::filesystem Boost::system Threads::Threads)
 if(XSMM_FOUND)
@@ -125,18 +137,27 @@ if(XSMM_FOUND)
   target_link_libraries(uavvlc_planners PUBLIC PkgConfig::XSMM ${XSMM_NOBLAS_LIBRARY})
 endif()
 
+# judge/: what scores a path beyond the mission replay: the certified lower bound and the
+# order vs routing split. Beside planners/, never included by them.
+file(GLOB UAVVLC_JUDGE_SRC CONFIGURE_DEPENDS judge/*.cpp)
+add_library(uavvlc_judge STATIC ${UAVVLC_JUDGE_SRC})
+target_link_libraries(uavvlc_judge PUBLIC uavvlc_env)
+
 # bench/: wiring (sweep, JSON, tables) as a library so tests can drive it.
 file(GLOB UAVVLC_BENCH_SRC CONFIGURE_DEPENDS bench/lib/*.cpp)
 add_library(uavvlc_bench STATIC ${UAVVLC_BENCH_SRC})
-target_include_directories(uavvlc_bench PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(uavvlc_bench PUBLIC uavvlc_planners)
+target_include_directories(uavvlc_bench PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(uavvlc_bench PUBLIC uavvlc_planners uavvlc_judge)
 
 add_executable(bench_all bench/bench_all.cpp)
 target_link_libraries(bench_all PRIVATE uavvlc_bench CLI11::CLI11)
 
-# The TD3 engine on Pendulum-v1 (planners/td3/testenv/): the whole evaluation curve per seed.
+# The TD3 engine on Pendulum-v1 (tools/pendulum/, a test task outside the planner library):
+# the whole evaluation curve per seed.
+add_library(uavvlc_pendulum STATIC tools/pendulum/pendulum.cpp)
+target_link_libraries(uavvlc_pendulum PUBLIC uavvlc_planners)
 add_executable(td3_pendulum tools/td3_pendulum.cpp)
-target_link_libraries(td3_pendulum PRIVATE uavvlc_planners CLI11::CLI11)
+target_link_libraries(td3_pendulum PRIVATE uavvlc_pendulum CLI11::CLI11)
 
 file(GLOB UAVVLC_MICRO_SRC CONFIGURE_DEPENDS bench/micro/*.cpp)
 add_executable(micro_bench ${UAVVLC_MICRO_SRC})
@@ -145,7 +166,7 @@ target_link_libraries(micro_bench PRIVATE uavvlc_bench benchmark::benchmark benc
 enable_testing()
 file(GLOB UAVVLC_TEST_SRC CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(unit_tests ${UAVVLC_TEST_SRC})
-target_link_libraries(unit_tests PRIVATE uavvlc_bench GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE uavvlc_bench uavvlc_pendulum GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   UAVVLC_BENCH_ALL="$<TARGET_FILE:bench_all>"
   UAVVLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -204,8 +225,8 @@ if(Python3_FOUND)
 endif()
 if(Python3_FOUND AND pybind11_FOUND)
   # The static libraries go into the module too; no interposition keeps their code as fast as before.
-  set_target_properties(uavvlc_env uavvlc_planners uavvlc_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  foreach(t uavvlc_env uavvlc_planners uavvlc_bench)
+  set_target_properties(uavvlc_util uavvlc_geom uavvlc_env uavvlc_planners uavvlc_judge uavvlc_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  foreach(t uavvlc_util uavvlc_geom uavvlc_env uavvlc_planners uavvlc_judge uavvlc_bench)
     target_compile_options(${t} PRIVATE -fno-semantic-interposition)
   endforeach()
   set(UAVVLC_PY_DIR ${CMAKE_BINARY_DIR}/python/uavvlc)

@@ -24,7 +24,7 @@
 #include "bench/lib/runner.hpp"
 #include "bench/lib/score.hpp"
 #include "bench/lib/sweep.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "planners/registry.hpp"
 
 using namespace uavvlc;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 namespace {

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <variant>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "env/errors.hpp"
-#include "env/rng.hpp"
+#include "util/errors.hpp"
+#include "util/rng.hpp"
 
 namespace uavvlc {
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "env/channel.hpp"
-#include "env/geometry.hpp"
+#include "geom/geometry.hpp"
 
 namespace uavvlc {
 

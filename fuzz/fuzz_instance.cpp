@@ -1,4 +1,4 @@
-// libFuzzer target: the CETSP instance importer (env/cetsp_instance.cpp).
+// libFuzzer target: the CETSP instance importer (bench/lib/cetsp_instance.cpp).
 // Build: CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DUAVVLC_FUZZ=ON && ninja -C build-fuzz fuzz_instance
 // Run:   build-fuzz/fuzz_instance -max_total_time=60 fuzz/corpus/instance
 #include "fuzz/targets.hpp"

@@ -22,10 +22,10 @@
 #include "bench/lib/runner.hpp"
 #include "bench/lib/score.hpp"
 #include "bench/lib/sweep.hpp"
-#include "env/cetsp_instance.hpp"
+#include "bench/lib/cetsp_instance.hpp"
 #include "env/channel.hpp"
 #include "env/mission.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "planners/td3/checkpoint.hpp"
 #include "planners/td3/td3_agent.hpp"
 

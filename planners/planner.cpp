@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 

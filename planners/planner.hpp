@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "env/geometry.hpp"
+#include "geom/geometry.hpp"
 #include "env/scenario.hpp"
 
 namespace uavvlc {

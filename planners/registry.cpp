@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 namespace {

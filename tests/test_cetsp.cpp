@@ -7,15 +7,16 @@
 
 #include "env/channel.hpp"
 #include "env/mission.hpp"
-#include "env/rng.hpp"
-#include "planners/cetsp/exact.hpp"
-#include "planners/cetsp/lower_bound.hpp"
-#include "planners/cetsp/order.hpp"
-#include "planners/cetsp/touching.hpp"
+#include "util/rng.hpp"
+#include "geom/exact.hpp"
+#include "judge/lower_bound.hpp"
+#include "geom/order.hpp"
+#include "geom/touching.hpp"
 #include "planners/registry.hpp"
 
 using namespace uavvlc;
-using namespace uavvlc::cetsp;
+using namespace uavvlc::geom;
+using namespace uavvlc::judge;
 
 namespace {
 

@@ -1,17 +1,17 @@
-// The order branch and bound (planners/cetsp/order_bnb.hpp) against the exhaustive
+// The order branch and bound (geom/order_bnb.hpp) against the exhaustive
 // search of exact.hpp on small random instances, its behaviour when stopped early or
 // pruned by a given upper bound, and the iterated local search of ils.hpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "env/rng.hpp"
-#include "planners/cetsp/exact.hpp"
-#include "planners/cetsp/ils.hpp"
-#include "planners/cetsp/order_bnb.hpp"
+#include "util/rng.hpp"
+#include "geom/exact.hpp"
+#include "geom/ils.hpp"
+#include "geom/order_bnb.hpp"
 
 using namespace uavvlc;
-using namespace uavvlc::cetsp;
+using namespace uavvlc::geom;
 
 namespace {
 

@@ -5,8 +5,8 @@
 
 #include <sstream>
 
-#include "env/cetsp_instance.hpp"
-#include "env/errors.hpp"
+#include "bench/lib/cetsp_instance.hpp"
+#include "util/errors.hpp"
 #include "tests/cli_util.hpp"
 
 using namespace uavvlc;

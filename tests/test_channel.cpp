@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 using namespace uavvlc;
 

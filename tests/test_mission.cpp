@@ -5,7 +5,7 @@
 
 #include "env/channel.hpp"
 #include "env/mission.hpp"
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 
 using namespace uavvlc;
 

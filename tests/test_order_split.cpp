@@ -1,4 +1,4 @@
-// The order / routing split of a run (bench/lib/order_split.hpp), the judge's served
+// The order / routing split of a run (judge/order_split.hpp), the judge's served
 // order it starts from (env/mission.hpp), and the order-then-optimal-route hybrids
 // (planners/hybrid/route_order.hpp).
 #include <gmock/gmock.h>
@@ -6,12 +6,12 @@
 
 #include <algorithm>
 
-#include "bench/lib/order_split.hpp"
+#include "judge/order_split.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/mission.hpp"
 #include "planners/hybrid/route_order.hpp"
 #include "tests/cli_util.hpp"

@@ -1,7 +1,7 @@
 // Parameters: presets, strict JSON loading, and every bad-input path.
 #include <gtest/gtest.h>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/params.hpp"
 
 using namespace uavvlc;

@@ -10,7 +10,7 @@
 #include "bench/lib/sweep.hpp"
 #include "cli_util.hpp"
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/mission.hpp"
 #include "planners/registry.hpp"
 #include "planners/td3/td3_planner.hpp"

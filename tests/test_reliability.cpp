@@ -21,10 +21,10 @@
 #include "bench/lib/report.hpp"
 #include "bench/lib/runner.hpp"
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/params.hpp"
-#include "env/rng.hpp"
-#include "planners/cetsp/order.hpp"
+#include "util/rng.hpp"
+#include "geom/order.hpp"
 #include "planners/registry.hpp"
 #include "planners/td3/checkpoint.hpp"
 #include "planners/td3/pheromone_env.hpp"
@@ -110,7 +110,7 @@ TEST(ImproveOrder, GivesUpAtOnceWhenStopped) {
   for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
   const auto before = order;
   int asked = 0;
-  EXPECT_FALSE(cetsp::improve_order({0, 0}, pts, order, false, [&] { return ++asked > 0; }));
+  EXPECT_FALSE(geom::improve_order({0, 0}, pts, order, false, [&] { return ++asked > 0; }));
   EXPECT_EQ(order, before);
   EXPECT_GE(asked, 1);
 }

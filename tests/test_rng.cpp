@@ -1,7 +1,7 @@
 // The generator must give the same numbers everywhere: pinned values.
 #include <gtest/gtest.h>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "env/channel.hpp"
 #include "env/scenario.hpp"
 

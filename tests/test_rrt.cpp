@@ -16,7 +16,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/mission.hpp"
 #include "planners/registry.hpp"
 #include "planners/rrt/aco.hpp"

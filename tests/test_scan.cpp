@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/mission.hpp"
 #include "planners/registry.hpp"
 

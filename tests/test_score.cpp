@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bench/lib/score.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 using namespace uavvlc;
 using ::testing::HasSubstr;

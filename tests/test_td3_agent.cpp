@@ -8,8 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "env/errors.hpp"
-#include "env/rng.hpp"
+#include "util/errors.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/checkpoint.hpp"
 #include "planners/td3/n_step.hpp"
 #include "planners/td3/td3_agent.hpp"

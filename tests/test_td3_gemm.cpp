@@ -7,7 +7,7 @@
 #include <tuple>
 #include <utility>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/gemm.hpp"
 #include "planners/td3/mlp.hpp"
 #include "planners/td3/td3_agent.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/mlp.hpp"
 
 using namespace uavvlc;

@@ -1,5 +1,5 @@
 // The TD3 engine on a task with a known answer: Gymnasium's Pendulum-v1
-// (planners/td3/testenv/pendulum.hpp). The dynamics are checked against values computed
+// (tools/pendulum/pendulum.hpp). The dynamics are checked against values computed
 // from Gymnasium's formulas; the learning test runs the TD3 authors' protocol at a small
 // budget (64-wide nets, 1000 warm-up steps, 9000 steps in all, about 6 s) and fails if the
 // engine stops learning: the untrained actor scores about -1500 per episode, the trained one
@@ -9,8 +9,8 @@
 
 #include <cmath>
 
-#include "env/rng.hpp"
-#include "planners/td3/testenv/pendulum.hpp"
+#include "util/rng.hpp"
+#include "tools/pendulum/pendulum.hpp"
 
 using namespace uavvlc;
 using namespace uavvlc::td3;

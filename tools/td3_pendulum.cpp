@@ -1,5 +1,5 @@
 // td3_pendulum: the TD3 engine on Gymnasium's Pendulum-v1 with the TD3 authors' protocol
-// (planners/td3/testenv/pendulum.hpp); prints the whole evaluation curve of each seed as a
+// (tools/pendulum/pendulum.hpp); prints the whole evaluation curve of each seed as a
 // table (step, mean greedy return per seed, mean over seeds). The reference: TD3 reaches about
 // -150 to -200 after 20 to 30 thousand steps.
 //   td3_pendulum [--seeds N] [--first-seed S] [--steps T] [--hidden 256,256] [--start-steps S]
@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "planners/td3/testenv/pendulum.hpp"
+#include "tools/pendulum/pendulum.hpp"
 
 using namespace uavvlc::td3;
 

@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/scenario.hpp"
-#include "env/text.hpp"
+#include "util/text.hpp"
 #include "planners/registry.hpp"
 #include "planners/td3/td3_planner.hpp"
 

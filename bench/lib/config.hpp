@@ -32,7 +32,7 @@ struct BenchConfig {
   long bound_nodes = 3000;    // the bound's order branch and bound: fixed-order evaluations per scenario
   double bound_budget_s = 0;  // and its wall-clock cap per scenario (0: none; a cap makes it speed-dependent)
   bool closed_tour = false;   // the mission also returns to the start (CETSP closed mode)
-  bool order_split = true;    // order / routing split of every run (bench/lib/order_split.hpp)
+  bool order_split = true;    // order / routing split of every run (judge/order_split.hpp)
 };
 
 std::vector<std::string> profile_names();

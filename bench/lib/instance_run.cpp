@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "bench/lib/config.hpp"
-#include "bench/lib/order_split.hpp"
+#include "judge/order_split.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/sweep.hpp"
 #include "bench/lib/platform.hpp"
-#include "env/cetsp_instance.hpp"
-#include "env/errors.hpp"
+#include "bench/lib/cetsp_instance.hpp"
+#include "util/errors.hpp"
 #include "planners/planner.hpp"
 
 namespace uavvlc {

@@ -1,6 +1,6 @@
 #pragma once
 // bench_all --instance FILE: the configured planners on one imported CETSP instance
-// (env/cetsp_instance.hpp), each run replayed and given its lower bound and gap, and,
+// (bench/lib/cetsp_instance.hpp), each run replayed and given its lower bound and gap, and,
 // when the caller knows the instance's best-known tour length L, its excess d / L - 1.
 #include <optional>
 #include <string>

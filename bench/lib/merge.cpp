@@ -8,7 +8,7 @@
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 

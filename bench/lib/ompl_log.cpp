@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "bench/lib/report.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 namespace {

@@ -6,12 +6,30 @@
 #include <map>
 #include <sstream>
 
-#include "bench/lib/order_split.hpp"
+#include "judge/order_split.hpp"
 #include "bench/lib/platform.hpp"
 #include "bench/lib/summary_table.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
+
+// The mean split per planner (columns) and I (rows), "order% + routing%" over the best
+// known, one block per altitude; empty when no row has a split.
+static std::string split_table(const nlohmann::json& summary) {
+  SummaryTable t;
+  t.title = "Excess over the best known flight [%], mean order part + routing part over the best known";
+  t.column_width = 15;
+  t.takes = [](const nlohmann::json& row) { return row.contains("n_split"); };
+  t.cell = [](const nlohmann::json* row) {
+    if (!row || row->at("order_excess_mean").is_null()) return std::string("-");
+    std::ostringstream e;
+    e << std::fixed << std::setprecision(1) << 100 * row->at("order_excess_mean").get<double>() << " + "
+      << 100 * row->at("routing_over_best_mean").get<double>();
+    return e.str();
+  };
+  return format_summary_table(summary, t);
+}
+
 
 nlohmann::json derived_json(const Channel& ch) {
   const double h = ch.optimal_altitude();

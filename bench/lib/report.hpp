@@ -9,7 +9,7 @@
 #include "bench/lib/config.hpp"
 #include "bench/lib/sweep.hpp"
 #include "env/channel.hpp"
-#include "env/files.hpp"  // write_file_atomic, check_writable
+#include "util/files.hpp"  // write_file_atomic, check_writable
 
 namespace uavvlc {
 

@@ -17,7 +17,7 @@
 #include <unordered_map>
 
 #include "bench/lib/report.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "planners/planner.hpp"
 
 namespace uavvlc {

@@ -18,7 +18,7 @@
 #include "bench/lib/report.hpp"
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/scenario.hpp"
 
 namespace uavvlc {

@@ -4,11 +4,11 @@
 #include <chrono>
 
 #include "bench/lib/once_cache.hpp"
-#include "env/errors.hpp"
-#include "bench/lib/order_split.hpp"
-#include "env/rng.hpp"
+#include "util/errors.hpp"
+#include "judge/order_split.hpp"
+#include "util/rng.hpp"
 #include "env/scenario.hpp"
-#include "planners/cetsp/lower_bound.hpp"
+#include "judge/lower_bound.hpp"
 #include "planners/registry.hpp"
 
 namespace uavvlc {
@@ -58,11 +58,11 @@ std::pair<double, nlohmann::json> lower_bound_of(const Scenario& sc, const Bench
   static OnceCache<std::string, std::pair<double, nlohmann::json>> memo;
   const std::string key = nlohmann::json(sc).dump() + std::to_string(c.bound_nodes) + "/" + std::to_string(c.bound_budget_s);
   return memo.get(key, [&] {
-    cetsp::LowerBoundOptions opt;
+    judge::LowerBoundOptions opt;
     opt.bnb_nodes = c.bound_nodes;
     opt.bnb_time_s = c.bound_budget_s;
-    const auto lb = cetsp::cetsp_lower_bound(sc, opt);
-    return std::pair<double, nlohmann::json>{lb.value, cetsp::to_json(lb)};
+    const auto lb = judge::cetsp_lower_bound(sc, opt);
+    return std::pair<double, nlohmann::json>{lb.value, judge::to_json(lb)};
   });
 }
 }  // namespace

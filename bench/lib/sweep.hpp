@@ -32,9 +32,9 @@ struct RunRecord {
   std::size_t waypoints = 0;
   nlohmann::json info;  // planner extras
   Scenario scenario;    // what was flown over (GUs, radii at this altitude), for the JSON
-  std::optional<double> lower_bound_m;  // unset when config.lower_bound is false;  // certified lower bound on the scenario's optimum (planners/cetsp/lower_bound.hpp)
+  std::optional<double> lower_bound_m;  // unset when config.lower_bound is false;  // certified lower bound on the scenario's optimum (judge/lower_bound.hpp)
   nlohmann::json lower_bound;  // its parts
-  std::optional<double> order_optimum_m;  // bench/lib/order_split.hpp; unset when off or incomplete
+  std::optional<double> order_optimum_m;  // judge/order_split.hpp; unset when off or incomplete
 };
 
 // Resolved altitudes ("opt" -> Eq. (11)), each checked for feasibility before any planning.

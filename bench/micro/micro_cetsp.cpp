@@ -4,8 +4,8 @@
 
 #include "env/channel.hpp"
 #include "env/scenario.hpp"
-#include "planners/cetsp/lower_bound.hpp"
-#include "planners/cetsp/touching.hpp"
+#include "judge/lower_bound.hpp"
+#include "geom/touching.hpp"
 #include "planners/registry.hpp"
 
 using namespace uavvlc;
@@ -28,7 +28,7 @@ BENCHMARK(BM_CetspPlanner)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisec
 static void BM_CetspLowerBound(benchmark::State& st) {
   const Scenario s = scenario(static_cast<int>(st.range(0)), 1);
   for (auto _ : st) {
-    auto lb = cetsp::cetsp_lower_bound(s);
+    auto lb = judge::cetsp_lower_bound(s);
     benchmark::DoNotOptimize(lb.value);
   }
 }
@@ -36,10 +36,10 @@ BENCHMARK(BM_CetspLowerBound)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMilli
 
 static void BM_TouchingPoints(benchmark::State& st) {
   const Scenario s = scenario(static_cast<int>(st.range(0)), 2);
-  std::vector<cetsp::Disk> d;
+  std::vector<geom::Disk> d;
   for (const auto& g : s.gus) d.push_back({g, s.service_radius_m});
   for (auto _ : st) {
-    auto t = cetsp::optimise_touching(s.start, d, false);
+    auto t = geom::optimise_touching(s.start, d, false);
     benchmark::DoNotOptimize(t.length);
   }
 }

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "env/channel.hpp"
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/gemm.hpp"
 #include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"

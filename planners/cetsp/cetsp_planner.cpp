@@ -20,19 +20,19 @@
 #include <cmath>
 #include <numeric>
 
-#include "env/rng.hpp"
-#include "planners/cetsp/exact.hpp"
-#include "planners/cetsp/ils.hpp"
-#include "planners/cetsp/order_bnb.hpp"
-#include "planners/cetsp/order.hpp"
-#include "planners/cetsp/touching.hpp"
+#include "util/rng.hpp"
+#include "geom/exact.hpp"
+#include "geom/ils.hpp"
+#include "geom/order_bnb.hpp"
+#include "geom/order.hpp"
+#include "geom/touching.hpp"
 #include "planners/planner.hpp"
 
 namespace uavvlc {
 namespace {
 
-using cetsp::Disk;
-using cetsp::TouchingResult;
+using geom::Disk;
+using geom::TouchingResult;
 
 // Every parameter of cetsp; CetspPlanner's constructor binds each to its name.
 struct CetspOptions {
@@ -82,10 +82,10 @@ class CetspPlanner final : public Planner {
     Search srch = multi_start(sc.start, disks, sc.closed_tour, rng, stop);
     if (n <= o_.exact_max) exact_search(sc.start, disks, sc.closed_tour, stop, srch, out);
     if (n <= o_.bnb_max) order_search(sc.start, disks, sc.closed_tour, srch, out);
-    cetsp::IlsOptions io;
+    geom::IlsOptions io;
     io.kicks = o_.budget;
     const double before = srch.best.length;
-    srch.best = cetsp::iterated_local_search(sc.start, disks, srch.best, sc.closed_tour, io, rng, stop);
+    srch.best = geom::iterated_local_search(sc.start, disks, srch.best, sc.closed_tour, io, rng, stop);
     out.info["ils_gain_m"] = before - srch.best.length;
 
     Path path{sc.start};
@@ -130,15 +130,15 @@ class CetspPlanner final : public Planner {
                                const std::function<bool()>& stop) const {
     const int n = static_cast<int>(centres.size()), hk_max = o_.held_karp_max;
     std::vector<int> order;
-    if (st == 0 && n <= hk_max) return cetsp::held_karp_order(s, centres, closed);
+    if (st == 0 && n <= hk_max) return geom::held_karp_order(s, centres, closed);
     if (st == 0 || (st == 1 && n <= hk_max)) {
-      order = cetsp::nearest_neighbour_order(s, centres);
+      order = geom::nearest_neighbour_order(s, centres);
     } else {
       order.resize(n);
       std::iota(order.begin(), order.end(), 0);
       for (int k = n - 1; k > 0; --k) std::swap(order[k], order[rng.below(static_cast<std::uint64_t>(k) + 1)]);
     }
-    cetsp::improve_order(s, centres, order, closed, stop);
+    geom::improve_order(s, centres, order, closed, stop);
     return order;
   }
 
@@ -152,7 +152,7 @@ class CetspPlanner final : public Planner {
       std::vector<Vec2> pts(n);
       for (int k = 0; k < n; ++k) pts[t.order[k]] = t.points[k];
       std::vector<int> ord = t.order;
-      if (stop() || !cetsp::improve_order(s, pts, ord, closed, stop)) break;
+      if (stop() || !geom::improve_order(s, pts, ord, closed, stop)) break;
       TouchingResult t2 = touch(s, disks, ord, closed);
       if (!(t2.length < t.length * (1 - 1e-12))) break;
       t = std::move(t2);
@@ -186,14 +186,14 @@ class CetspPlanner final : public Planner {
   // The order branch and bound (order_bnb.hpp) pruned by the best tour so far; its best
   // leaf, with the disks it crosses put in place, replaces that tour when shorter.
   void order_search(Vec2 s, const std::vector<Disk>& disks, bool closed, Search& srch, PlanOutput& out) const {
-    cetsp::OrderBnbOptions bo;
+    geom::OrderBnbOptions bo;
     bo.node_budget = o_.bnb_nodes;
     bo.upper = srch.best.length;
-    const auto r = cetsp::order_bnb(s, disks, closed, bo);
+    const auto r = geom::order_bnb(s, disks, closed, bo);
     out.info["bnb_complete"] = r.complete;
     out.info["bnb_nodes"] = r.nodes;
     if (r.best.order.empty()) return;
-    TouchingResult t = touch(s, disks, cetsp::order_along(s, disks, r.best, closed), closed);
+    TouchingResult t = touch(s, disks, geom::order_along(s, disks, r.best, closed), closed);
     if (t.length < srch.best.length) {
       srch.best = std::move(t);
       srch.best_start = -3;
@@ -204,9 +204,9 @@ class CetspPlanner final : public Planner {
   // complete) moves scored by re-optimised touching points.
   void exact_search(Vec2 s, const std::vector<Disk>& disks, bool closed, const TerminationCondition& stop,
                     Search& srch, PlanOutput& out) const {
-    cetsp::ExactOptions eo;
+    geom::ExactOptions eo;
     eo.node_budget = o_.exact_node_budget;
-    const auto ex = cetsp::exact_cetsp(s, disks, closed, eo);
+    const auto ex = geom::exact_cetsp(s, disks, closed, eo);
     out.info["exact_complete"] = ex.complete;
     out.info["exact_lower_m"] = ex.lower;
     if (ex.upper < srch.best.length) {
@@ -222,7 +222,7 @@ class CetspPlanner final : public Planner {
     std::vector<Disk> d;
     d.reserve(order.size());
     for (int k : order) d.push_back(disks[k]);
-    TouchingResult t = cetsp::optimise_touching(s, d, closed);
+    TouchingResult t = geom::optimise_touching(s, d, closed);
     for (auto& o : t.order) o = order[o];
     return t;
   }

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "env/mission.hpp"
-#include "planners/cetsp/touching.hpp"
+#include "geom/touching.hpp"
 #include "planners/registry.hpp"
 
 namespace uavvlc::hybrid {
@@ -30,10 +30,10 @@ std::vector<int> completed_served_order(const Scenario& s, const Path& path, int
 }
 
 Path touching_path(const Scenario& s, const std::vector<int>& order, double margin, double* length) {
-  std::vector<cetsp::Disk> disks;
+  std::vector<geom::Disk> disks;
   disks.reserve(order.size());
   for (int i : order) disks.push_back({s.gus[i], s.service_radius_m * (1.0 - margin)});
-  const cetsp::TouchingResult t = cetsp::optimise_touching(s.start, disks, s.closed_tour);
+  const geom::TouchingResult t = geom::optimise_touching(s.start, disks, s.closed_tour);
   Path path{s.start};
   // Projection onto the convex area never lengthens the path and keeps each point in
   // its disk (every GU lies in the area).

@@ -2,7 +2,7 @@
 // Order-then-optimal-route hybrids: run a base planner, take the order in which its
 // own path serves the GUs (the planner replays its own path, as the rrt planners do
 // while planning; the bench still scores the result with its own replay), and fly
-// the shortest touching path for that order (planners/cetsp/touching.hpp). The
+// the shortest touching path for that order (geom/touching.hpp). The
 // result isolates the quality of the base planner's visiting order.
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 
 namespace uavvlc::aco {
 

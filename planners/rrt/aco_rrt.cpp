@@ -12,7 +12,7 @@
 #include <string>
 #include <utility>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/rrt/aco.hpp"
 #include "planners/rrt/order_then_route.hpp"
 

@@ -19,7 +19,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 
 namespace uavvlc::rrt {
 namespace ob = ompl::base;

@@ -15,14 +15,14 @@
 //    segment from the closest tree state to the disk (counted as a fallback leg).
 //
 // Determinism: no result depends on OMPL's process-wide seed sequence. The state
-// sampler and the goal region draw from env/rng.hpp's Rng seeded from the leg seed;
+// sampler and the goal region draw from util/rng.hpp's Rng seeded from the leg seed;
 // the sampler does the goal biasing itself (RRT's own goal-bias coin is set to 0,
 // so its internal RNG is never consulted); nearest neighbours are searched linearly
 // (OMPL's default GNAT picks random pivots); the simplifier's RNG gets a local seed
 // derived from the leg seed.
 #include <cstdint>
 
-#include "env/geometry.hpp"
+#include "geom/geometry.hpp"
 #include "env/scenario.hpp"
 #include "planners/planner.hpp"
 

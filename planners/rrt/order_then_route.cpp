@@ -1,7 +1,7 @@
 #include "planners/rrt/order_then_route.hpp"
 
 #include "env/mission.hpp"
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 
 namespace uavvlc::rrt {
 

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "planners/planner.hpp"
 
 namespace uavvlc {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <fstream>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc::td3 {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/gemm.hpp"
 
 namespace uavvlc::td3 {

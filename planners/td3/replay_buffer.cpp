@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc::td3 {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/mlp.hpp"
 
 namespace uavvlc::td3 {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/mlp.hpp"
 #include "planners/td3/replay_buffer.hpp"
 

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "env/errors.hpp"
-#include "env/rng.hpp"
-#include "env/text.hpp"
+#include "util/errors.hpp"
+#include "util/rng.hpp"
+#include "util/text.hpp"
 #include "planners/planner.hpp"
 #include "planners/td3/learning_curve.hpp"
 #include "planners/td3/n_step.hpp"

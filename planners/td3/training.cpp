@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "env/errors.hpp"
-#include "env/files.hpp"
+#include "util/errors.hpp"
+#include "util/files.hpp"
 #include "planners/td3/checkpoint.hpp"
 
 namespace uavvlc::td3 {

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "env/geometry.hpp"
-#include "env/rng.hpp"
+#include "geom/geometry.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/td3_agent.hpp"
 
 namespace uavvlc::td3 {

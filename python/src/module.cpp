@@ -11,7 +11,7 @@
 #include "bench/lib/report.hpp"
 #include "bench/lib/score.hpp"
 #include "env/channel.hpp"
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 #include "env/mission.hpp"
 #include "env/params.hpp"
 #include "env/scenario.hpp"

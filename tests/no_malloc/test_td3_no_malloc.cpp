@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/td3_agent.hpp"
 
 #ifndef EIGEN_RUNTIME_NO_MALLOC

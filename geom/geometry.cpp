@@ -1,4 +1,4 @@
-#include "env/geometry.hpp"
+#include "geom/geometry.hpp"
 
 namespace uavvlc {
 

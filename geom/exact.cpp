@@ -1,10 +1,10 @@
-#include "planners/cetsp/exact.hpp"
+#include "geom/exact.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 
 double fixed_order_lower_bound(Vec2 s, const std::vector<Disk>& disks, bool closed, const TouchingOptions& opt,
                                TouchingResult* primal) {
@@ -86,4 +86,4 @@ ExactResult exact_cetsp(Vec2 s, const std::vector<Disk>& disks, bool closed, con
   return res;
 }
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

@@ -21,10 +21,10 @@
 #include <functional>
 #include <vector>
 
-#include "env/rng.hpp"
-#include "planners/cetsp/touching.hpp"
+#include "util/rng.hpp"
+#include "geom/touching.hpp"
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 
 struct IlsOptions {
   int kicks = 300;          // perturbation + local search rounds
@@ -38,4 +38,4 @@ struct IlsOptions {
 TouchingResult iterated_local_search(Vec2 s, const std::vector<Disk>& disks, const TouchingResult& start, bool closed,
                                      const IlsOptions& opt, Rng& rng, const std::function<bool()>& stop);
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

@@ -20,9 +20,9 @@
 // in a pruned node then UB <= LB(node) <= OPT, so UB = OPT.
 #include <vector>
 
-#include "planners/cetsp/touching.hpp"
+#include "geom/touching.hpp"
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 
 struct OrderBnbOptions {
   long node_budget = 2000;  // fixed-order evaluations
@@ -47,4 +47,4 @@ OrderBnbResult order_bnb(Vec2 start, const std::vector<Disk>& disks, bool closed
 // fixed-order optimum of this order is at most tour.length.
 std::vector<int> order_along(Vec2 start, const std::vector<Disk>& disks, const TouchingResult& tour, bool closed);
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

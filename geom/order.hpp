@@ -5,9 +5,9 @@
 #include <functional>
 #include <vector>
 
-#include "env/geometry.hpp"
+#include "geom/geometry.hpp"
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 
 // Largest set Held-Karp accepts (2^n * n doubles of memory).
 inline constexpr int kHeldKarpMax = 20;
@@ -32,4 +32,4 @@ bool improve_order(Vec2 start, const std::vector<Vec2>& pts, std::vector<int>& o
 
 std::vector<int> nearest_neighbour_order(Vec2 start, const std::vector<Vec2>& pts);
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

@@ -24,6 +24,14 @@ inline double dist2(Vec2 a, Vec2 b) {
   return dx * dx + dy * dy;
 }
 
+namespace geom {
+// A closed disk: a GU's service region at the flight altitude, or a CETSP neighbourhood.
+struct Disk {
+  Vec2 c;
+  double r = 0.0;
+};
+}  // namespace geom
+
 // A planner's answer: waypoints of a polyline, the first one the start position.
 using Path = std::vector<Vec2>;
 

@@ -1,13 +1,10 @@
-#include "bench/lib/order_split.hpp"
+#include "judge/order_split.hpp"
 
 #include <algorithm>
-#include <iomanip>
 #include <map>
-#include <sstream>
 
-#include "bench/lib/summary_table.hpp"
-#include "env/errors.hpp"
-#include "planners/cetsp/touching.hpp"
+#include "util/errors.hpp"
+#include "geom/touching.hpp"
 
 namespace uavvlc {
 namespace {
@@ -23,7 +20,7 @@ std::string scenario_key(const nlohmann::json& r) {
 
 double order_optimum(const Scenario& sc, const std::vector<int>& served_order) {
   std::vector<char> seen(sc.gus.size(), 0);
-  std::vector<cetsp::Disk> disks;
+  std::vector<geom::Disk> disks;
   disks.reserve(served_order.size());
   for (int i : served_order) {
     if (i < 0 || i >= sc.gu_count())
@@ -33,7 +30,7 @@ double order_optimum(const Scenario& sc, const std::vector<int>& served_order) {
     seen[i] = 1;
     disks.push_back({sc.gus[i], sc.service_radius_m});  // full radius: the judge's Eq. (3)
   }
-  return cetsp::optimise_touching(sc.start, disks, sc.closed_tour).length;
+  return geom::optimise_touching(sc.start, disks, sc.closed_tour).length;
 }
 
 nlohmann::json routing_excess_json(const nlohmann::json& distance_m, const nlohmann::json& order_optimum_m) {
@@ -88,21 +85,6 @@ void add_split_means(const nlohmann::json& runs, nlohmann::json& summary) {
     s["routing_over_best_mean"] = mean(a.over_best);
     s["n_split"] = a.n;
   }
-}
-
-std::string split_table(const nlohmann::json& summary) {
-  SummaryTable t;
-  t.title = "Excess over the best known flight [%], mean order part + routing part over the best known";
-  t.column_width = 15;
-  t.takes = [](const nlohmann::json& row) { return row.contains("n_split"); };
-  t.cell = [](const nlohmann::json* row) {
-    if (!row || row->at("order_excess_mean").is_null()) return std::string("-");
-    std::ostringstream e;
-    e << std::fixed << std::setprecision(1) << 100 * row->at("order_excess_mean").get<double>() << " + "
-      << 100 * row->at("routing_over_best_mean").get<double>();
-    return e.str();
-  };
-  return format_summary_table(summary, t);
 }
 
 }  // namespace uavvlc

@@ -9,9 +9,9 @@
 // also when the node budget stops it early.
 #include <vector>
 
-#include "planners/cetsp/touching.hpp"
+#include "geom/touching.hpp"
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 
 struct ExactOptions {
   long node_budget = 200000;  // prefix evaluations
@@ -33,4 +33,4 @@ ExactResult exact_cetsp(Vec2 start, const std::vector<Disk>& disks, bool closed,
 double fixed_order_lower_bound(Vec2 start, const std::vector<Disk>& disks, bool closed, const TouchingOptions& opt,
                                TouchingResult* primal = nullptr);
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

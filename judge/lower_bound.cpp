@@ -1,15 +1,16 @@
-#include "planners/cetsp/lower_bound.hpp"
+#include "judge/lower_bound.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "env/rng.hpp"
-#include "planners/cetsp/exact.hpp"
-#include "planners/cetsp/ils.hpp"
-#include "planners/cetsp/order_bnb.hpp"
-#include "planners/cetsp/order.hpp"
+#include "util/rng.hpp"
+#include "geom/exact.hpp"
+#include "geom/ils.hpp"
+#include "geom/order_bnb.hpp"
+#include "geom/order.hpp"
 
-namespace uavvlc::cetsp {
+namespace uavvlc::judge {
+using namespace geom;
 namespace {
 
 double pos(double x) { return x > 0 ? x : 0.0; }
@@ -138,4 +139,4 @@ nlohmann::json to_json(const LowerBound& lb) {
           {"disks", lb.disks}};
 }
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::judge

@@ -1,11 +1,11 @@
-#include "planners/cetsp/touching.hpp"
+#include "geom/touching.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 namespace {
 
 double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
@@ -396,4 +396,4 @@ TouchingResult optimise_touching(Vec2 s, const std::vector<Disk>& disks, bool cl
   return best;
 }
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

@@ -1,4 +1,4 @@
-#include "env/cetsp_instance.hpp"
+#include "bench/lib/cetsp_instance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 namespace {

@@ -1,11 +1,11 @@
-#include "planners/cetsp/order.hpp"
+#include "geom/order.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 
 namespace {
 
@@ -220,4 +220,4 @@ bool improve_order(Vec2 start, const std::vector<Vec2>& pts, std::vector<int>& o
   return changed;
 }
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

@@ -1,4 +1,4 @@
-#include "planners/td3/testenv/pendulum.hpp"
+#include "tools/pendulum/pendulum.hpp"
 
 #include <algorithm>
 #include <cmath>

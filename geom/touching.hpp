@@ -16,14 +16,9 @@
 // certified lower bound L(u) of the fixed-order optimum (order_dual_bound).
 #include <vector>
 
-#include "env/geometry.hpp"
+#include "geom/geometry.hpp"
 
-namespace uavvlc::cetsp {
-
-struct Disk {
-  Vec2 c;
-  double r = 0.0;
-};
+namespace uavvlc::geom {
 
 struct TouchingOptions {
   int max_sweeps = 4000;       // coordinate-descent sweeps per round
@@ -63,4 +58,4 @@ Vec2 two_neighbour_step(Vec2 a, Vec2 b, const Disk& d);
 // The point of disk d nearest to a.
 Vec2 project_to_disk(Vec2 a, const Disk& d);
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

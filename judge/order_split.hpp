@@ -5,7 +5,7 @@
 // For a run that completed its mission with served order pi (the order of the
 // replay's service events):
 //   order_optimum_m  = the shortest path from the start that serves the GUs in the
-//                      order pi (touching points optimised by planners/cetsp/touching.hpp,
+//                      order pi (touching points optimised by geom/touching.hpp,
 //                      full service radius, the scenario's open / closed rule);
 //   routing_excess   = distance_m / order_optimum_m - 1   (the path for that order),
 //   order_excess     = order_optimum_m / best_known_m - 1  (the order itself),
@@ -40,9 +40,5 @@ void annotate_order_split(nlohmann::json& runs);
 // routing_over_best = (distance - order_optimum) / best_known, so that
 // order_excess + routing_over_best = distance / best_known - 1 (the stacked bars).
 void add_split_means(const nlohmann::json& runs, nlohmann::json& summary);
-
-// The mean split per planner (columns) and I (rows), "order% + routing%" over the
-// best known, one block per altitude; empty when no row has a split.
-std::string split_table(const nlohmann::json& summary);
 
 }  // namespace uavvlc

@@ -21,9 +21,11 @@
 #include <nlohmann/json.hpp>
 
 #include "env/scenario.hpp"
-#include "planners/cetsp/touching.hpp"
+#include "geom/touching.hpp"
 
-namespace uavvlc::cetsp {
+namespace uavvlc::judge {
+
+using geom::Disk;
 
 struct LowerBoundOptions {
   int hk_subset_max = 16;        // disks per reduced Held-Karp subset
@@ -53,4 +55,4 @@ LowerBound cetsp_lower_bound(const Scenario& sc, const LowerBoundOptions& opt = 
 
 nlohmann::json to_json(const LowerBound& lb);
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::judge

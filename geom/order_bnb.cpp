@@ -1,4 +1,4 @@
-#include "planners/cetsp/order_bnb.hpp"
+#include "geom/order_bnb.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 #include <limits>
 #include <queue>
 
-#include "planners/cetsp/exact.hpp"
+#include "geom/exact.hpp"
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 namespace {
 
 struct Node {
@@ -146,4 +146,4 @@ std::vector<int> order_along(Vec2 s, const std::vector<Disk>& disks, const Touch
   return order;
 }
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom

@@ -1,4 +1,4 @@
-#include "env/files.hpp"
+#include "util/files.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "env/errors.hpp"
+#include "util/errors.hpp"
 
 namespace uavvlc {
 

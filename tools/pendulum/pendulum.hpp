@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "env/rng.hpp"
+#include "util/rng.hpp"
 #include "planners/td3/mlp.hpp"
 
 namespace uavvlc::td3 {

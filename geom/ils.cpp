@@ -1,10 +1,10 @@
-#include "planners/cetsp/ils.hpp"
+#include "geom/ils.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace uavvlc::cetsp {
+namespace uavvlc::geom {
 namespace {
 
 double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
@@ -240,4 +240,4 @@ TouchingResult iterated_local_search(Vec2 s, const std::vector<Disk>& disks, con
   return out.length < start.length ? out : start;
 }
 
-}  // namespace uavvlc::cetsp
+}  // namespace uavvlc::geom
