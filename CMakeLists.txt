@@ -195,6 +195,10 @@ if(UAVVLC_PYTHON)
     COMMAND ${UAVVLC_PYTHON} ${CMAKE_SOURCE_DIR}/tests/test_plot_figures.py
             $<TARGET_FILE:bench_all> ${CMAKE_SOURCE_DIR}/tools/plot_figures.py)
   set_tests_properties(plot_figures PROPERTIES TIMEOUT 300)
+  # The layering (docs/architecture.md): no layer includes one above it.
+  add_test(NAME layers COMMAND ${UAVVLC_PYTHON} ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME check_layers_detects COMMAND ${UAVVLC_PYTHON} ${CMAKE_SOURCE_DIR}/tests/test_check_layers.py
+           ${CMAKE_SOURCE_DIR})
 else()
   message(WARNING "python3 not found: the plot_figures test is not run (set UAVVLC_PYTHON)")
 endif()

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "geom/order.hpp"
 #include "util/errors.hpp"
 
 namespace uavvlc {
@@ -87,10 +88,7 @@ void Mission::evaluate_slot(SlotOutcome& out) {
       const double dx = gx_[i] - px, dy = gy_[i] - py;
       return dx * dx + dy * dy;
     };
-    std::partial_sort(eligible_.begin(), eligible_.begin() + K, eligible_.end(), [&](int a, int b) {
-      const double da = d2(a), db = d2(b);
-      return da < db || (da == db && a < b);
-    });
+    geom::nearest_first(eligible_, K, d2);
     waiting_ = true;
     eligible_.resize(K);
   } else {

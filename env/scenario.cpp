@@ -44,4 +44,18 @@ void to_json(nlohmann::json& j, const Scenario& s) {
        {"seed", s.seed}};
 }
 
+std::vector<geom::Disk> Scenario::service_disks(const std::vector<int>& which, double scale) const {
+  std::vector<geom::Disk> d;
+  d.reserve(which.size());
+  for (int i : which) d.push_back(service_disk(i, scale));
+  return d;
+}
+
+std::vector<geom::Disk> Scenario::service_disks(double scale) const {
+  std::vector<geom::Disk> d;
+  d.reserve(gus.size());
+  for (int i = 0; i < gu_count(); ++i) d.push_back(service_disk(i, scale));
+  return d;
+}
+
 }  // namespace uavvlc

@@ -24,6 +24,13 @@ struct Scenario {
   std::uint64_t seed = 0;           // the seed the GUs were drawn from (0 for imported instances)
 
   int gu_count() const { return static_cast<int>(gus.size()); }
+  // GU i's service disk (Eq. 3), its radius scaled by `scale` (below 1: a margin that keeps
+  // touching points strictly inside).
+  geom::Disk service_disk(int i, double scale = 1.0) const { return {gus[i], service_radius_m * scale}; }
+  // The service disks of the GUs `which`, in that order.
+  std::vector<geom::Disk> service_disks(const std::vector<int>& which, double scale = 1.0) const;
+  // Every GU's service disk, in index order.
+  std::vector<geom::Disk> service_disks(double scale = 1.0) const;
 };
 
 // Largest GU count accepted.

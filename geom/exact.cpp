@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "geom/order.hpp"
+
 namespace uavvlc::geom {
 
 double fixed_order_lower_bound(Vec2 s, const std::vector<Disk>& disks, bool closed, const TouchingOptions& opt,
@@ -48,7 +50,7 @@ ExactResult exact_cetsp(Vec2 s, const std::vector<Disk>& disks, bool closed, con
     std::vector<int> kids;
     for (int k = 0; k < n; ++k)
       if (!used[k]) kids.push_back(k);
-    std::sort(kids.begin(), kids.end(), [&](int a, int b) { return dist2(from, disks[a].c) < dist2(from, disks[b].c); });
+    nearest_first(kids, kids.size(), [&](int k) { return dist2(from, disks[k].c); });
     for (int k : kids) {
       if (res.nodes >= opt.node_budget) {
         budget_hit = true;

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "geom/order.hpp"
+
 namespace uavvlc::geom {
 namespace {
 
-double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 
 // Cheapest point of disk d between u and v: the point and its insertion cost
 // |u-q| + |q-v| - |u-v| (v == nullptr: an open path's end, cost |u-q|).
@@ -47,11 +48,7 @@ class Tour {
     return &pt[i];
   }
   static double leg(const Vec2* a, const Vec2* b) { return a && b ? dist(*a, *b) : 0.0; }
-  double length() const {
-    double len = 0;
-    for (int i = 0; i <= size(); ++i) len += leg(at(i - 1), at(i));
-    return len;
-  }
+  double length() const { return path_length(s_, pt, closed_); }
   const Disk& disk(int i) const { return (*disks_)[ord[i]]; }
 
   // One symmetric Gauss-Seidel sweep of exact two-neighbour steps.
@@ -181,11 +178,9 @@ void kick(Tour& t, const std::vector<Disk>& disks, const IlsOptions& opt, Rng& r
   const int m = std::min(n - 1, opt.ruin_min + static_cast<int>(rng.below(static_cast<std::uint64_t>(span) + 1)));
   if (m <= 0) return;
   const Vec2 c = disks[t.ord[rng.below(static_cast<std::uint64_t>(n))]].c;
-  std::vector<std::pair<double, int>> near;  // (distance, disk index) of every disk
-  for (int i = 0; i < n; ++i) near.push_back({dist2(disks[t.ord[i]].c, c), t.ord[i]});
-  std::partial_sort(near.begin(), near.begin() + m, near.end());
-  std::vector<int> out;
-  for (int j = 0; j < m; ++j) out.push_back(near[j].second);
+  std::vector<int> out = t.ord;  // the m disks of centre nearest to c
+  nearest_first(out, static_cast<std::size_t>(m), [&](int k) { return dist2(disks[k].c, c); });
+  out.resize(static_cast<std::size_t>(m));
   for (int k : out) t.remove(static_cast<int>(std::find(t.ord.begin(), t.ord.end(), k) - t.ord.begin()));
   for (int j = m - 1; j > 0; --j) std::swap(out[j], out[rng.below(static_cast<std::uint64_t>(j) + 1)]);
   for (int k : out) t.insert_cheapest(k);
@@ -193,11 +188,7 @@ void kick(Tour& t, const std::vector<Disk>& disks, const IlsOptions& opt, Rng& r
 
 // The exact fixed-order optimum of t's order (touching.hpp), in disk indices.
 TouchingResult polish(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>& ord, bool closed) {
-  std::vector<Disk> d;
-  d.reserve(ord.size());
-  for (int k : ord) d.push_back(disks[k]);
-  TouchingResult r = optimise_touching(s, d, closed);
-  for (auto& o : r.order) o = ord[o];
+  TouchingResult r = touch_in_order(s, disks, ord, closed);
   return r;
 }
 

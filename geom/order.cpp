@@ -102,34 +102,16 @@ std::vector<int> held_karp_order(Vec2 start, const std::vector<Vec2>& pts, bool 
 }
 
 double order_length(Vec2 start, const std::vector<Vec2>& pts, const std::vector<int>& order, bool closed) {
-  double len = 0;
-  Vec2 prev = start;
-  for (int i : order) {
-    len += dist(prev, pts[i]);
-    prev = pts[i];
-  }
-  if (closed && !order.empty()) len += dist(prev, start);
-  return len;
+  return chain_length(start, order.size(), [&](std::size_t k) { return pts[order[k]]; }, closed);
 }
 
-std::vector<int> nearest_neighbour_order(Vec2 start, const std::vector<Vec2>& pts) {
-  const int n = static_cast<int>(pts.size());
-  std::vector<char> used(n, 0);
-  std::vector<int> order;
-  Vec2 cur = start;
-  for (int step = 0; step < n; ++step) {
-    int best = -1;
-    double bd = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i)
-      if (!used[i] && dist2(cur, pts[i]) < bd) {
-        bd = dist2(cur, pts[i]);
-        best = i;
-      }
-    used[best] = 1;
-    order.push_back(best);
-    cur = pts[best];
-  }
-  return order;
+int nearest_open(Vec2 p, const std::vector<Vec2>& pts, const std::vector<char>& open) {
+  return nearest_step(static_cast<int>(pts.size()), [&](int j) { return dist2(p, pts[j]); }, open);
+}
+
+std::vector<int> nearest_neighbour_order(Vec2 from, const std::vector<Vec2>& pts, std::vector<char> open) {
+  auto cost = [&](int cur, int j) { return dist2(cur < 0 ? from : pts[cur], pts[j]); };
+  return nearest_neighbour_chain(static_cast<int>(pts.size()), -1, cost, std::move(open));
 }
 
 namespace {

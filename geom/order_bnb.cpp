@@ -18,13 +18,6 @@ struct Node {
   bool operator<(const Node& o) const { return lb > o.lb; }  // min-heap on the bound
 };
 
-double segment_distance(Vec2 a, Vec2 b, Vec2 q) {
-  const Vec2 ab = b - a;
-  const double L2 = ab.x * ab.x + ab.y * ab.y;
-  const double t = L2 > 0 ? std::clamp(((q.x - a.x) * ab.x + (q.y - a.y) * ab.y) / L2, 0.0, 1.0) : 0.0;
-  return dist(a + t * ab, q);
-}
-
 // The disk outside `in` farthest beyond the polyline (excess distance - r), or -1 if
 // the polyline meets every disk.
 int farthest_unmet(Vec2 s, const std::vector<Disk>& disks, const std::vector<char>& in, const TouchingResult& t,
@@ -36,8 +29,7 @@ int farthest_unmet(Vec2 s, const std::vector<Disk>& disks, const std::vector<cha
   double worst = 0.0;
   for (int k = 0; k < static_cast<int>(disks.size()); ++k) {
     if (in[k]) continue;
-    double d = v.size() == 1 ? dist(s, disks[k].c) : std::numeric_limits<double>::infinity();
-    for (std::size_t e = 0; e + 1 < v.size(); ++e) d = std::min(d, segment_distance(v[e], v[e + 1], disks[k].c));
+    const double d = v.size() == 1 ? dist(s, disks[k].c) : dist(closest_on_polyline(v, disks[k].c).point, disks[k].c);
     if (d - disks[k].r > worst) {
       worst = d - disks[k].r;
       best = k;
@@ -126,18 +118,8 @@ std::vector<int> order_along(Vec2 s, const std::vector<Disk>& disks, const Touch
   }
   for (int k = 0; k < static_cast<int>(disks.size()); ++k) {
     if (in[k]) continue;
-    double best = std::numeric_limits<double>::infinity(), where = 0;
-    for (std::size_t e = 0; e + 1 < v.size(); ++e) {
-      const Vec2 ab = v[e + 1] - v[e];
-      const double L2 = ab.x * ab.x + ab.y * ab.y;
-      const Vec2 q = disks[k].c - v[e];
-      const double t = L2 > 0 ? std::clamp((q.x * ab.x + q.y * ab.y) / L2, 0.0, 1.0) : 0.0;
-      const double d = dist(v[e] + t * ab, disks[k].c);
-      if (d < best) {
-        best = d;
-        where = static_cast<double>(e) + std::min(t, 1.0 - 1e-9);  // before the segment's end vertex
-      }
-    }
+    const PolylinePoint at = closest_on_polyline(v, disks[k].c);
+    const double where = at.segment < 0 ? 0.0 : at.segment + std::min(at.t, 1.0 - 1e-9);  // before the segment's end vertex
     key.push_back({where, k});
   }
   std::stable_sort(key.begin(), key.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

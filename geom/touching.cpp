@@ -8,17 +8,6 @@
 namespace uavvlc::geom {
 namespace {
 
-double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-
-// Closest point of segment [a, b] to q.
-Vec2 closest_on_segment(Vec2 a, Vec2 b, Vec2 q, double* t_out = nullptr) {
-  const Vec2 ab = b - a;
-  const double L2 = dot(ab, ab);
-  double t = L2 > 0 ? std::clamp(dot(q - a, ab) / L2, 0.0, 1.0) : 0.0;
-  if (t_out) *t_out = t;
-  return a + t * ab;
-}
-
 // The active polyline's vertices: start, the active touching points, start again if closed.
 std::vector<Vec2> active_vertices(Vec2 s, const std::vector<int>& act, const std::vector<Vec2>& pts, bool closed) {
   std::vector<Vec2> v{s};
@@ -119,14 +108,7 @@ class ActiveChain {
   }
 
   double length() const {
-    double len = 0;
-    Vec2 prev = s_;
-    for (int k : act_) {
-      len += dist(prev, pts_[k]);
-      prev = pts_[k];
-    }
-    if (closed_) len += dist(prev, s_);
-    return len;
+    return chain_length(s_, act_.size(), [&](std::size_t j) { return pts_[act_[j]]; }, closed_);
   }
 
  private:
@@ -161,13 +143,6 @@ void descend(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>& act
 }
 
 }  // namespace
-
-Vec2 project_to_disk(Vec2 a, const Disk& d) {
-  const Vec2 v = a - d.c;
-  const double n = norm(v);
-  if (n <= d.r) return a;
-  return d.c + (d.r / n) * v;
-}
 
 Vec2 two_neighbour_step(Vec2 a, Vec2 b, const Disk& d) {
   const Vec2 q = closest_on_segment(a, b, d.c);
@@ -216,17 +191,6 @@ Vec2 two_neighbour_step(Vec2 a, Vec2 b, const Disk& d) {
     }
   }
   return point(t);
-}
-
-double polyline_length(Vec2 start, const std::vector<Vec2>& points, bool closed) {
-  double len = 0;
-  Vec2 prev = start;
-  for (const Vec2& p : points) {
-    len += dist(prev, p);
-    prev = p;
-  }
-  if (closed) len += dist(prev, start);
-  return len;
 }
 
 double dual_value(Vec2 start, const std::vector<Disk>& disks, const std::vector<Vec2>& u, bool closed) {
@@ -295,22 +259,10 @@ bool materialise(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>&
   for (std::size_t j = 0; j < act.size(); ++j) slots.push_back({static_cast<int>(j), 1.0, act[j], pts[act[j]]});
   for (int k = 0; k < static_cast<int>(disks.size()); ++k) {
     if (!passive[k]) continue;
-    double bd = std::numeric_limits<double>::infinity(), bt = 0;
-    int bs = -1;
-    Vec2 bp;
-    for (std::size_t e = 0; e + 1 < v.size(); ++e) {
-      double t;
-      const Vec2 p = closest_on_segment(v[e], v[e + 1], disks[k].c, &t);
-      if (dist2(p, disks[k].c) < bd) {
-        bd = dist2(p, disks[k].c);
-        bs = static_cast<int>(e);
-        bt = t;
-        bp = p;
-      }
-    }
-    if (bd <= disks[k].r * disks[k].r) {
-      slots.push_back({bs, bt, k, bp});  // on segment bs, before its active end point
-      pts[k] = bp;
+    const PolylinePoint at = closest_on_polyline(v, disks[k].c);
+    if (at.distance2 <= disks[k].r * disks[k].r) {
+      slots.push_back({at.segment, at.t, k, at.point});  // on that segment, before its active end point
+      pts[k] = at.point;
     } else {
       missed.push_back(k);
     }
@@ -324,7 +276,7 @@ bool materialise(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>&
     out.order.push_back(sl.disk);
     out.points.push_back(sl.p);
   }
-  out.length = polyline_length(s, out.points, closed);
+  out.length = path_length(s, out.points, closed);
   out.active = static_cast<int>(act.size());
   return true;
 }
@@ -394,6 +346,16 @@ TouchingResult optimise_touching(Vec2 s, const std::vector<Disk>& disks, bool cl
     materialise(s, disks, act, passive, pts, closed, best, missed);
   }
   return best;
+}
+
+TouchingResult touch_in_order(Vec2 start, const std::vector<Disk>& disks, const std::vector<int>& order, bool closed,
+                              const TouchingOptions& opt) {
+  std::vector<Disk> d;
+  d.reserve(order.size());
+  for (int k : order) d.push_back(disks[k]);
+  TouchingResult t = optimise_touching(start, d, closed, opt);
+  for (auto& o : t.order) o = order[o];
+  return t;
 }
 
 }  // namespace uavvlc::geom

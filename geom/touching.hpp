@@ -41,8 +41,10 @@ struct TouchingResult {
 TouchingResult optimise_touching(Vec2 start, const std::vector<Disk>& disks, bool closed,
                                  const TouchingOptions& opt = {});
 
-// Length of start -> points (-> start).
-double polyline_length(Vec2 start, const std::vector<Vec2>& points, bool closed);
+// optimise_touching over disks[order[0]], disks[order[1]], ...; the result's order holds
+// indices into `disks`.
+TouchingResult touch_in_order(Vec2 start, const std::vector<Disk>& disks, const std::vector<int>& order, bool closed,
+                              const TouchingOptions& opt = {});
 
 // Certified lower bound on the fixed-order optimum for disks visited in this order,
 // from the leg directions of `points` (any points; good points give a tight bound).
@@ -55,7 +57,5 @@ double dual_value(Vec2 start, const std::vector<Disk>& disks, const std::vector<
 
 // The point of disk d minimising |a - p| + |p - b| (exact up to the root search).
 Vec2 two_neighbour_step(Vec2 a, Vec2 b, const Disk& d);
-// The point of disk d nearest to a.
-Vec2 project_to_disk(Vec2 a, const Disk& d);
 
 }  // namespace uavvlc::geom

@@ -56,10 +56,7 @@ double heuristic_upper(Vec2 s, const std::vector<Disk>& d, bool closed) {
   for (int i = 0; i < n; ++i) c[i] = d[i].c;
   std::vector<int> order = n <= 12 ? held_karp_order(s, c, closed) : nearest_neighbour_order(s, c);
   improve_order(s, c, order, closed);
-  std::vector<Disk> od;
-  for (int k : order) od.push_back(d[k]);
-  TouchingResult t = optimise_touching(s, od, closed);
-  for (auto& o : t.order) o = order[o];
+  const TouchingResult t = touch_in_order(s, d, order, closed);
   IlsOptions io;
   io.kicks = 100;
   Rng rng(1);
@@ -122,9 +119,7 @@ LowerBound cetsp_lower_bound(Vec2 s, const std::vector<Disk>& all, bool closed, 
 }
 
 LowerBound cetsp_lower_bound(const Scenario& sc, const LowerBoundOptions& opt) {
-  std::vector<Disk> d;
-  for (const auto& g : sc.gus) d.push_back({g, sc.service_radius_m});
-  return cetsp_lower_bound(sc.start, d, sc.closed_tour, opt);
+  return cetsp_lower_bound(sc.start, sc.service_disks(), sc.closed_tour, opt);
 }
 
 nlohmann::json to_json(const LowerBound& lb) {

@@ -20,17 +20,15 @@ std::string scenario_key(const nlohmann::json& r) {
 
 double order_optimum(const Scenario& sc, const std::vector<int>& served_order) {
   std::vector<char> seen(sc.gus.size(), 0);
-  std::vector<geom::Disk> disks;
-  disks.reserve(served_order.size());
   for (int i : served_order) {
     if (i < 0 || i >= sc.gu_count())
       throw InputError("served_order: GU index " + std::to_string(i) + " is out of range [0, " +
                        std::to_string(sc.gu_count() - 1) + "]");
     if (seen[i]) throw InputError("served_order: GU index " + std::to_string(i) + " is repeated");
     seen[i] = 1;
-    disks.push_back({sc.gus[i], sc.service_radius_m});  // full radius: the judge's Eq. (3)
   }
-  return geom::optimise_touching(sc.start, disks, sc.closed_tour).length;
+  // Full radius: the judge's Eq. (3).
+  return geom::optimise_touching(sc.start, sc.service_disks(served_order), sc.closed_tour).length;
 }
 
 nlohmann::json routing_excess_json(const nlohmann::json& distance_m, const nlohmann::json& order_optimum_m) {

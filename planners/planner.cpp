@@ -2,18 +2,23 @@
 
 #include <cmath>
 
+#include "env/mission.hpp"
 #include "util/errors.hpp"
 
 namespace uavvlc {
 
-std::string to_string(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::exact: return "exact";
-    case PlanStatus::approximate: return "approximate";
-    case PlanStatus::timeout: return "timeout";
-    case PlanStatus::failed: return "failed";
-  }
-  return "failed";
+std::string to_string(PlanStatus s) { return kPlanStatusNames[static_cast<int>(s)]; }
+
+PlanStatus parse_plan_status(const std::string& name, const std::string& field) {
+  for (int k = 0; k < 4; ++k)
+    if (name == kPlanStatusNames[k]) return static_cast<PlanStatus>(k);
+  throw InputError(field + " = \"" + name + "\": must be one of exact, approximate, timeout, failed");
+}
+
+PlanStatus status_from_replay(const Scenario& sc, const Path& path, bool stopped) {
+  if (stopped) return PlanStatus::timeout;
+  if (path.empty()) return PlanStatus::failed;
+  return replay(sc, path).complete ? PlanStatus::exact : PlanStatus::approximate;
 }
 
 TerminationCondition::TerminationCondition(double wall_limit_s)

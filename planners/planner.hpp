@@ -20,12 +20,22 @@
 
 namespace uavvlc {
 
-/// The planner's own claim about its path (the replay decides what the path achieves):
-/// exact = guaranteed to serve every GU (e.g. scan, by construction); approximate = a
-/// heuristic or fallback path, the usual status of a heuristic; timeout = cut short by the
-/// termination condition; failed = no path.
+/// The planner's claim about its path, one meaning for every planner, about coverage only:
+///   exact        the path completes the mission (every GU served; back at the start in
+///                closed-tour mode), as replaying it in the mission simulator shows;
+///   approximate  a path that does not complete the mission;
+///   timeout      the termination condition cut planning short (the path is the best so far);
+///   failed       no path.
+/// Optimality, fallbacks and certificates go to PlanOutput::info, never into the status. The
+/// bench scores every path by its own replay whatever the status says.
 enum class PlanStatus { exact, approximate, timeout, failed };
+inline constexpr const char* kPlanStatusNames[] = {"exact", "approximate", "timeout", "failed"};
 std::string to_string(PlanStatus s);
+/// The status named `name`; InputError naming `field` and the four names otherwise.
+PlanStatus parse_plan_status(const std::string& name, const std::string& field);
+/// The status of `path` by the rule above: timeout if `stopped`, failed if empty, else exact
+/// or approximate as its replay completes the mission or not.
+PlanStatus status_from_replay(const Scenario& sc, const Path& path, bool stopped);
 
 /// Stops a planner early: a wall-clock limit (0 = none) and the process-wide interrupt flag
 /// (set on Ctrl-C). Planners normally stop on their own iteration budgets, which keeps results

@@ -71,20 +71,29 @@ TEST(PlannerRegistry, UnknownPlannerErrorNamesTheKnownOnes) {
   EXPECT_THAT([] { make_planner("bogus"); }, ThrowsMessage<InputError>(HasSubstr("must be one of aco-route, aco-rrt")));
 }
 
+// The one meaning of a status (planners/planner.hpp): exact if and only if the judge's replay
+// completes the mission, in open-path and closed-tour mode alike.
 TEST(PlannerRegistry, EveryPlannerServesEveryGuOrSaysItDidNot) {
   BenchConfig cfg;
   cfg.lower_bound = false;
+  std::vector<Scenario> scenarios = small_scenarios();
+  for (Scenario sc : small_scenarios()) {
+    sc.closed_tour = true;
+    scenarios.push_back(sc);
+  }
   for (const auto& n : planner_names()) {
     cfg.planners[n] = tiny_budget(*make_planner(n));
     const bool learner = learns(*make_planner(n));
-    for (const Scenario& sc : small_scenarios()) {
-      SCOPED_TRACE(n + " I=" + std::to_string(sc.gu_count()));
+    for (const Scenario& sc : scenarios) {
+      SCOPED_TRACE(n + " I=" + std::to_string(sc.gu_count()) + (sc.closed_tour ? " closed" : " open"));
       const RunRecord r = run_scenario(cfg, sc, {n, sc.gu_count(), sc.altitude_m, 1});
       const nlohmann::json j = to_json(r, false);
       ASSERT_FALSE(r.replay.flown.empty());
       EXPECT_EQ(r.replay.flown.front(), sc.start);
       EXPECT_EQ(j.at("served_all").get<bool>(), j.at("served_count").get<int>() == sc.gu_count());
-      if (j.at("status") == "exact") EXPECT_TRUE(j.at("served_all").get<bool>()) << "exact claims every GU served";
+      EXPECT_EQ(j.at("status") == "exact", r.replay.complete) << j.at("status");
+      EXPECT_NE(j.at("status"), "timeout");  // nothing stopped it
+      EXPECT_NE(j.at("status"), "failed");   // it gave a path
       // Heuristics and the reference serve every GU of these easy layouts; learning planners
       // on a 3-episode budget need not, but then say so.
       if (!learner) EXPECT_TRUE(j.at("served_all").get<bool>());

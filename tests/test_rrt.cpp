@@ -239,9 +239,9 @@ TEST(RrtPlanners, OtherRangesAndReducedEdgeCostServe) {
 TEST(RrtPlanners, TinyIterationBudgetFallsBackAndSaysSo) {
   const Scenario s = scenario(10, 3);
   const auto out = plan("greedy-rrt", s, 1, {{"rrt_max_iterations", 1}});
-  EXPECT_EQ(out.status, PlanStatus::approximate);
-  EXPECT_GT(out.info.at("fallback_legs").get<int>(), 0);
+  EXPECT_GT(out.info.at("fallback_legs").get<int>(), 0);  // the fallback is said in info
   EXPECT_TRUE(replay(s, out.path).served_all);  // the straight fallback still reaches each disk
+  EXPECT_EQ(out.status, PlanStatus::exact);      // so the status, a claim about coverage, is exact
 }
 
 TEST(RrtPlanners, ParametersAreDeclaredAndValidated) {

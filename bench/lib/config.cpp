@@ -12,7 +12,6 @@
 #include "env/scenario.hpp"
 #include "util/text.hpp"
 #include "planners/registry.hpp"
-#include "planners/td3/td3_planner.hpp"
 
 namespace uavvlc {
 namespace {
@@ -55,12 +54,15 @@ int parse_int_in(const std::string& s, const std::string& field, long long lo, l
   return static_cast<int>(v);
 }
 
-std::vector<std::string> profile_names() { return {"paper", "quick"}; }
-
+// The training budget for every registered planner that declares `episodes` (the learned
+// planners and the hybrids built on them), read from the registry.
 nlohmann::json td3_budget(int episodes) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& n : td3_planner_names()) j[n] = {{"episodes", episodes}};
-  j["td3-route"] = {{"episodes", episodes}};  // trains td3 (planners/hybrid)
+  for (const auto& n : planner_names()) {
+    const auto specs = make_planner(n)->declared_params();
+    if (std::any_of(specs.begin(), specs.end(), [](const ParamSpec& p) { return p.name == "episodes"; }))
+      j[n] = {{"episodes", episodes}};
+  }
   return j;
 }
 

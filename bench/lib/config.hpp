@@ -35,11 +35,10 @@ struct BenchConfig {
   bool order_split = true;    // order / routing split of every run (judge/order_split.hpp)
 };
 
-std::vector<std::string> profile_names();
 // The profile as a config JSON object (sweep, planner budgets).
 nlohmann::json profile_json(const std::string& name);
-// {"td3": {"episodes": n}, "td3-plain": ..., ...}: one training budget for every TD3
-// variant (the profiles and --td3-episodes).
+// {"td3": {"episodes": n}, "td3-plain": ..., ...}: one training budget for every
+// registered planner with an `episodes` parameter (the profiles and --td3-episodes).
 nlohmann::json td3_budget(int episodes);
 
 // Merges `patch` into the config. Keys: profile, preset, env, planners, sweep,

@@ -6,18 +6,20 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "bench/lib/report.hpp"
+#include "planners/planner.hpp"
 #include "util/errors.hpp"
 
 namespace uavvlc {
 namespace {
 
-// The order of PlanStatus (planners/planner.hpp): the ENUM values of `status`.
-const std::vector<std::string> kStatus = {"exact", "approximate", "timeout", "failed"};
+// The ENUM values of `status`: PlanStatus in its order (planners/planner.hpp).
+const std::vector<std::string> kStatus(std::begin(kPlanStatusNames), std::end(kPlanStatusNames));
 
 std::string num(double v) {
   if (!std::isfinite(v)) return "";  // the script stores an empty field as NULL

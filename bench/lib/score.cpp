@@ -148,10 +148,8 @@ void optional_fields(const nlohmann::json& e, const std::string& where, Entry& o
     out.plan_time_s = t.get<double>();
   }
   if (e.contains("status")) {
-    static const std::set<std::string> ok{"exact", "approximate", "timeout", "failed"};
-    if (!e.at("status").is_string() || !ok.count(e.at("status").get<std::string>()))
-      fail(where + ".status", "must be one of exact, approximate, timeout, failed");
-    out.status = e.at("status").get<std::string>();
+    if (!e.at("status").is_string()) fail(where + ".status", "must be one of exact, approximate, timeout, failed");
+    out.status = to_string(parse_plan_status(e.at("status").get<std::string>(), where + ".status"));
   }
   if (e.contains("info")) {
     if (!e.at("info").is_object()) fail(where + ".info", "must be an object");

@@ -36,8 +36,7 @@ BENCHMARK(BM_CetspLowerBound)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMilli
 
 static void BM_TouchingPoints(benchmark::State& st) {
   const Scenario s = scenario(static_cast<int>(st.range(0)), 2);
-  std::vector<geom::Disk> d;
-  for (const auto& g : s.gus) d.push_back({g, s.service_radius_m});
+  const std::vector<geom::Disk> d = s.service_disks();
   for (auto _ : st) {
     auto t = geom::optimise_touching(s.start, d, false);
     benchmark::DoNotOptimize(t.length);

@@ -74,8 +74,8 @@ class CetspPlanner final : public Planner {
     const int n = static_cast<int>(disks.size());
     out.info["disks_to_visit"] = n;
     if (n == 0) {
-      out.status = PlanStatus::exact;
       out.path = {sc.start};
+      out.status = status_from_replay(sc, out.path, false);
       return out;
     }
     Rng rng(seed);
@@ -93,8 +93,8 @@ class CetspPlanner final : public Planner {
       path.push_back({std::clamp(p.x, 0.0, sc.area_m), std::clamp(p.y, 0.0, sc.area_m)});
     if (sc.closed_tour) path.push_back(sc.start);
     const int repairs = repair(sc, path);
-    out.status = PlanStatus::approximate;
     out.path = std::move(path);
+    out.status = status_from_replay(sc, out.path, stop());
     out.info["touching_length_m"] = srch.best.length;
     out.info["active_disks"] = srch.best.active;
     out.info["starts_run"] = srch.starts_run;
@@ -117,11 +117,11 @@ class CetspPlanner final : public Planner {
   // The service disks (shrunk by the relative margin) of the GUs the start does not
   // already serve (slot 0, the mission's own test): those need no visit.
   static std::vector<Disk> disks_to_visit(const Scenario& sc, double margin) {
-    const double r = sc.service_radius_m, rr = r * (1.0 - margin);
-    std::vector<Disk> disks;
-    for (const Vec2& g : sc.gus)
-      if (dist2(g, sc.start) > r * r) disks.push_back({g, rr});
-    return disks;
+    const double r = sc.service_radius_m;
+    std::vector<int> far;
+    for (int i = 0; i < sc.gu_count(); ++i)
+      if (dist2(sc.gus[i], sc.start) > r * r) far.push_back(i);
+    return sc.service_disks(far, 1.0 - margin);
   }
 
   // Starting order `st`: Held-Karp on the centres (small sets), nearest neighbour,
@@ -219,12 +219,7 @@ class CetspPlanner final : public Planner {
 
   // Touching points for `order` (indices into disks); the result's order is in disk indices.
   static TouchingResult touch(Vec2 s, const std::vector<Disk>& disks, const std::vector<int>& order, bool closed) {
-    std::vector<Disk> d;
-    d.reserve(order.size());
-    for (int k : order) d.push_back(disks[k]);
-    TouchingResult t = geom::optimise_touching(s, d, closed);
-    for (auto& o : t.order) o = order[o];
-    return t;
+    return geom::touch_in_order(s, disks, order, closed);
   }
 
   // Moves one disk to another place in the order, or reverses a stretch, each move scored by the length of
@@ -280,26 +275,10 @@ class CetspPlanner final : public Planner {
       }
       if (has) continue;
       ++repairs;
-      double bd = INFINITY;
-      std::size_t be = 0;
-      Vec2 bq;
-      for (std::size_t e = 0; e + 1 < path.size(); ++e) {
-        const Vec2 a = path[e], ab = path[e + 1] - a;
-        const double L2 = ab.x * ab.x + ab.y * ab.y;
-        const double t = L2 > 0 ? std::clamp(((g.x - a.x) * ab.x + (g.y - a.y) * ab.y) / L2, 0.0, 1.0) : 0.0;
-        const Vec2 q = a + t * ab;
-        if (dist2(q, g) < bd) {
-          bd = dist2(q, g);
-          be = e;
-          bq = q;
-        }
-      }
-      if (path.size() == 1) {
-        bq = path[0];
-        be = 0;
-      }
-      const double d = dist(bq, g);
-      const Vec2 p = d <= 0.5 * r ? bq : g + ((0.5 * r) / d) * (bq - g);
+      const geom::PolylinePoint at = geom::closest_on_polyline(path, g);
+      const std::size_t be = at.segment < 0 ? 0 : static_cast<std::size_t>(at.segment);
+      const Vec2 bq = at.segment < 0 ? path[0] : at.point;
+      const Vec2 p = geom::project_to_disk(bq, {g, 0.5 * r});
       std::vector<Vec2> ins{bq, p, bq};
       if (path.size() == 1) ins = {p};
       path.insert(path.begin() + static_cast<std::ptrdiff_t>(be) + 1, ins.begin(), ins.end());

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "env/mission.hpp"
+#include "geom/order.hpp"
 #include "geom/touching.hpp"
 #include "planners/registry.hpp"
 
@@ -13,27 +14,15 @@ std::vector<int> completed_served_order(const Scenario& s, const Path& path, int
   std::vector<int> order = path.empty() ? std::vector<int>{} : replay(s, path).served_order;
   std::vector<char> open(s.gus.size(), 1);
   for (int i : order) open[i] = 0;
-  Vec2 at = order.empty() ? s.start : s.gus[order.back()];
-  int added = 0;
-  for (;;) {
-    int best = -1;
-    for (int i = 0; i < s.gu_count(); ++i)
-      if (open[i] && (best < 0 || dist2(at, s.gus[i]) < dist2(at, s.gus[best]))) best = i;
-    if (best < 0) break;
-    open[best] = 0;
-    order.push_back(best);
-    at = s.gus[best];
-    ++added;
-  }
-  if (appended) *appended = added;
+  const Vec2 at = order.empty() ? s.start : s.gus[order.back()];
+  const std::vector<int> rest = geom::nearest_neighbour_order(at, s.gus, std::move(open));
+  order.insert(order.end(), rest.begin(), rest.end());
+  if (appended) *appended = static_cast<int>(rest.size());
   return order;
 }
 
 Path touching_path(const Scenario& s, const std::vector<int>& order, double margin, double* length) {
-  std::vector<geom::Disk> disks;
-  disks.reserve(order.size());
-  for (int i : order) disks.push_back({s.gus[i], s.service_radius_m * (1.0 - margin)});
-  const geom::TouchingResult t = geom::optimise_touching(s.start, disks, s.closed_tour);
+  const geom::TouchingResult t = geom::optimise_touching(s.start, s.service_disks(order, 1.0 - margin), s.closed_tour);
   Path path{s.start};
   // Projection onto the convex area never lengthens the path and keeps each point in
   // its disk (every GU lies in the area).
@@ -65,7 +54,7 @@ PlanOutput RouteOrderPlanner::solve(const Scenario& s, std::uint64_t seed, const
   const std::vector<int> order = completed_served_order(s, b.path, &appended);
   double len = 0.0;
   out.path = touching_path(s, order, route_margin_, &len);
-  out.status = appended == 0 ? b.status : PlanStatus::approximate;
+  out.status = status_from_replay(s, out.path, b.status == PlanStatus::timeout);
   out.info["base_path_length_m"] = path_length(b.path);
   out.info["order"] = order;
   out.info["appended_gus"] = appended;

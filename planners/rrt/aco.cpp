@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geom/order.hpp"
 #include "util/rng.hpp"
 
 namespace uavvlc::aco {
@@ -16,18 +17,11 @@ double path_cost(const CostMatrix& cost, const std::vector<int>& order) {
 
 std::vector<int> nearest_neighbour_path(const CostMatrix& cost) {
   const int n = static_cast<int>(cost.size());
+  std::vector<char> open(n, 1);
+  open[0] = 0;
   std::vector<int> order{0};
-  std::vector<char> visited(n, 0);
-  visited[0] = 1;
-  int cur = 0;
-  for (int step = 1; step < n; ++step) {
-    int best = -1;
-    for (int j = 0; j < n; ++j)
-      if (!visited[j] && (best < 0 || cost[cur][j] < cost[cur][best])) best = j;
-    visited[best] = 1;
-    order.push_back(best);
-    cur = best;
-  }
+  const std::vector<int> rest = geom::nearest_neighbour_chain(n, 0, [&](int i, int j) { return cost[i][j]; }, open);
+  order.insert(order.end(), rest.begin(), rest.end());
   return order;
 }
 

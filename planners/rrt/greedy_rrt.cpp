@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "geom/order.hpp"
 #include "planners/rrt/order_then_route.hpp"
 
 namespace uavvlc {
@@ -18,13 +19,7 @@ class GreedyRrt final : public rrt::OrderThenRoutePlanner {
  protected:
   rrt::VisitPolicy make_policy(const Scenario& s, std::uint64_t, nlohmann::json& info) const override {
     info["order"] = "nearest unserved GU from the current position";
-    return [&s](Vec2 at, const std::vector<char>& open) {
-      int best = -1;
-      double best_d2 = 0.0;
-      for (int i = 0; i < s.gu_count(); ++i)
-        if (open[i] && (best < 0 || dist2(at, s.gus[i]) < best_d2)) best = i, best_d2 = dist2(at, s.gus[i]);
-      return best;
-    };
+    return [&s](Vec2 at, const std::vector<char>& open) { return geom::nearest_open(at, s.gus, open); };
   }
 
 };

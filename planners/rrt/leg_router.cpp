@@ -150,8 +150,7 @@ void finish_leg(Vec2 from, Vec2 gu, double r, const Path& states, LegResult& out
   }
   if (!(dist(last, gu) <= r)) {  // LegRouter::in_goal
     out.reached = false;
-    const double d = dist(last, gu);
-    out.waypoints.push_back(gu + (r / d) * (last - gu));
+    out.waypoints.push_back(geom::project_to_disk(last, {gu, r}));
   }
 }
 

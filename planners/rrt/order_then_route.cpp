@@ -89,10 +89,7 @@ PlanOutput OrderThenRoutePlanner::solve(const Scenario& sc, std::uint64_t seed, 
   const VisitPolicy next_target = make_policy(sc, seed, out.info);
   out.path = {sc.start};
   const Legs legs = fly_legs(sc, seed, router, next_target, stop, out.path);
-  out.status = legs.interrupted ? PlanStatus::timeout
-               : legs.given_up  ? PlanStatus::failed
-               : legs.fallback  ? PlanStatus::approximate
-                                : PlanStatus::exact;
+  out.status = status_from_replay(sc, out.path, legs.interrupted);
   out.info["legs"] = legs.count;
   out.info["targets"] = legs.targets;
   out.info["leg_ends"] = legs.leg_ends;

@@ -30,6 +30,7 @@ class Scan final : public Planner {
   }
 
   PlanOutput solve(const Scenario& sc, std::uint64_t, const TerminationCondition&) override {
+    // The sweep is one closed-form construction: nothing to stop, and no seed to draw from.
     PlanOutput out;
     const double D = sc.area_m, r = sc.service_radius_m;
     if (!(r > 0.0)) {
@@ -74,8 +75,8 @@ class Scan final : public Planner {
           best = std::move(p);
         }
       }
-    out.status = PlanStatus::exact;
     out.path = std::move(best);
+    out.status = status_from_replay(sc, out.path, false);
     out.info["lanes"] = n_lanes;
     out.info["lane_spacing_m"] = w;
     out.info["waypoint_spacing_m"] = s;

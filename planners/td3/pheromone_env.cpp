@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/order.hpp"
+
 namespace uavvlc::td3 {
 
 PheromoneEnv::PheromoneEnv(const Scenario& s, const PheromoneReward& r, int step_cap, Encoding enc)
@@ -59,10 +61,7 @@ void PheromoneEnv::observe(VecF& s) const {
   const auto& gus = m_.scenario().gus;
   const Vec2 p = m_.position();
   const int n = std::min<int>(k_, static_cast<int>(order_.size()));
-  std::partial_sort(order_.begin(), order_.begin() + n, order_.end(), [&](int a, int b) {
-    const double da = dist2(p, gus[a]), db = dist2(p, gus[b]);
-    return da != db ? da < db : a < b;
-  });
+  geom::nearest_first(order_, static_cast<std::size_t>(n), [&](int i) { return dist2(p, gus[i]); });
   float* f = s.data() + 2 * I_ + 3;
   for (int q = 0; q < k_; ++q, f += 3) {
     if (q < n) {
