@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <iostream>
 #include <set>
 
 #include "bench/lib/golden.hpp"
@@ -99,6 +100,8 @@ TEST_P(GoldenSweep, ReproducesItsPinnedDocument) {
   ASSERT_TRUE(doc.is_object());
   ASSERT_EQ(golden::platform_of(doc.at("config").at("build")), here) << "bench_all was built for another platform";
   if (blessing()) return bless(sw, doc, file);
+  std::cout << "[golden] " << sw.name << ": compared against the document pinned on " << golden.at("platform").dump()
+            << "\n";
   const auto diffs = golden::diff(golden.at("document"), golden::pinned(doc));
   EXPECT_TRUE(diffs.empty()) << golden::format(diffs)
                              << "If the change is intended: bash tools/bless_golden.sh, commit tests/golden/ "
@@ -173,13 +176,15 @@ TEST(GoldenDiff, ARunAddedBeforeOthersIsOneAddedRowNotAShiftOfEveryRow) {
   EXPECT_EQ(d[0].old_value, "(absent)");
 }
 
-TEST(GoldenDiff, PlatformsDifferByTargetAndBySanitizers) {
-  const json build = {{"compiler", "GNU 12.2.0"}, {"march", "znver3"}, {"sanitized", false}};
-  json asan = build, other = build;
+TEST(GoldenDiff, PlatformsDifferByTargetVectorWidthAndSanitizers) {
+  const json build = {{"compiler", "GNU 12.2.0"}, {"march", "znver3"}, {"vector_isa", "avx2+fma"}, {"sanitized", false}};
+  json asan = build, other = build, wider = build;
   asan["sanitized"] = true;
   other["march"] = "x86-64";
+  wider["vector_isa"] = "avx512f+fma";  // one -march=native name, another machine
   EXPECT_NE(golden::platform_of(build), golden::platform_of(asan));
   EXPECT_NE(golden::platform_of(build), golden::platform_of(other));
+  EXPECT_NE(golden::platform_of(build), golden::platform_of(wider));
   EXPECT_EQ(golden::platform_of(build), golden::platform_of(build));
 }
 

@@ -141,7 +141,8 @@ json pinned(const json& document) {
 
 json platform_of(const json& build) {
   json out = json::object();
-  for (const char* key : {"compiler", "std_library", "ompl", "eigen", "build_type", "cxx_flags", "march", "sanitized"})
+  for (const char* key :
+       {"compiler", "std_library", "ompl", "eigen", "build_type", "cxx_flags", "march", "vector_isa", "sanitized"})
     out[key] = build.contains(key) ? build[key] : json(nullptr);
   return out;
 }

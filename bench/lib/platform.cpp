@@ -20,6 +20,26 @@ std::string standard_library() {
 #endif
 }
 
+// The vector instructions this build compiles for: with -march=native two machines of one
+// `march` name can differ (AVX2 or AVX-512), and the width decides how loops vectorise.
+std::string vector_isa() {
+#if defined(__AVX512F__)
+  std::string isa = "avx512f";
+#elif defined(__AVX2__)
+  std::string isa = "avx2";
+#elif defined(__AVX__)
+  std::string isa = "avx";
+#elif defined(__SSE2__)
+  std::string isa = "sse2";
+#else
+  std::string isa = "scalar";
+#endif
+#if defined(__FMA__)
+  isa += "+fma";  // fused multiply-add: contracted products round differently
+#endif
+  return isa;
+}
+
 }  // namespace
 
 nlohmann::json build_info_json() {
@@ -28,6 +48,7 @@ nlohmann::json build_info_json() {
           {"cxx_flags", build::cxx_flags},
           {"native", build::native},
           {"march", build::march},
+          {"vector_isa", vector_isa()},
           {"td3_kernels", build::td3_kernels},
           {"sanitized", build::sanitized},
           {"std_library", standard_library()},
