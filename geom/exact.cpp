@@ -52,7 +52,7 @@ ExactResult exact_cetsp(Vec2 s, const std::vector<Disk>& disks, bool closed, con
       if (!used[k]) kids.push_back(k);
     nearest_first(kids, kids.size(), [&](int k) { return dist2(from, disks[k].c); });
     for (int k : kids) {
-      if (res.nodes >= opt.node_budget) {
+      if (res.nodes >= opt.node_budget || (opt.stop && opt.stop())) {
         budget_hit = true;
         sub_min = std::min(sub_min, lb);  // unexplored: the parent's bound holds
         break;

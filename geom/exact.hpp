@@ -7,6 +7,7 @@
 // best path it found (`upper`) and a certified lower bound on the set's optimum
 // (`lower` = min over the search's leaves and pruned nodes of their certificates),
 // also when the node budget stops it early.
+#include <functional>
 #include <vector>
 
 #include "geom/touching.hpp"
@@ -15,6 +16,7 @@ namespace uavvlc::geom {
 
 struct ExactOptions {
   long node_budget = 200000;  // prefix evaluations
+  std::function<bool()> stop;  // asked once per node: true ends the search like the budget
   TouchingOptions touching{};
 };
 

@@ -87,10 +87,7 @@ OrderBnbResult order_bnb(Vec2 s, const std::vector<Disk>& disks, bool closed, co
   offer({}, 0.0);
   while (!open.empty()) {
     if (open.top().lb >= std::min(res.upper, closed_min)) break;  // nothing open can go lower
-    if (res.nodes >= opt.node_budget || out_of_time()) {
-      res.time_hit = res.nodes < opt.node_budget;
-      break;
-    }
+    if (res.nodes >= opt.node_budget || out_of_time() || (opt.stop && opt.stop())) break;
     const Node node = open.top();
     open.pop();
     for (std::size_t pos = 0; pos <= node.seq.size(); ++pos) {

@@ -18,6 +18,7 @@
 // hold no shorter tour. The result is min(UB, min over open nodes and leaves of LB):
 // if the optimal tour lies in an open node or leaf it is >= that node's LB; if it lies
 // in a pruned node then UB <= LB(node) <= OPT, so UB = OPT.
+#include <functional>
 #include <vector>
 
 #include "geom/touching.hpp"
@@ -28,6 +29,7 @@ struct OrderBnbOptions {
   long node_budget = 2000;  // fixed-order evaluations
   double time_budget_s = 0; // wall-clock cap (0: none); when it stops the search the result depends on speed
   double upper = 0;         // a known feasible tour length for pruning (0: none)
+  std::function<bool()> stop;  // asked once per node: true ends the search (the bound stays valid)
 };
 
 struct OrderBnbResult {
@@ -35,7 +37,6 @@ struct OrderBnbResult {
   double upper = 0;       // best feasible length known (inf if none)
   TouchingResult best;    // the best leaf's tour (order in disk indices; empty if no leaf beat opt.upper)
   bool complete = false;  // the tree was exhausted: lower is OPT up to the certificates' slack
-  bool time_hit = false;  // the wall-clock cap stopped it
   long nodes = 0;
 };
 

@@ -193,6 +193,9 @@ Vec2 two_neighbour_step(Vec2 a, Vec2 b, const Disk& d) {
   return point(t);
 }
 
+namespace {
+
+// The dual function L(u) for leg multipliers u (|u_k| <= 1; one per leg).
 double dual_value(Vec2 start, const std::vector<Disk>& disks, const std::vector<Vec2>& u, bool closed) {
   const std::size_t n = disks.size(), legs = u.size();
   if (n == 0) return 0.0;
@@ -204,6 +207,8 @@ double dual_value(Vec2 start, const std::vector<Disk>& disks, const std::vector<
   if (closed) val += dot(u[n], start);
   return val;
 }
+
+}  // namespace
 
 double primal_dual_bound(Vec2 start, const std::vector<Disk>& disks, bool closed, int iters) {
   if (disks.empty()) return 0.0;

@@ -52,8 +52,6 @@ double order_dual_bound(Vec2 start, const std::vector<Disk>& disks, const std::v
 
 // Certified lower bound from the dual iterate of `iters` Chambolle-Pock iterations.
 double primal_dual_bound(Vec2 start, const std::vector<Disk>& disks, bool closed, int iters);
-// The dual function L(u) for leg multipliers u (|u_k| <= 1; one per leg).
-double dual_value(Vec2 start, const std::vector<Disk>& disks, const std::vector<Vec2>& u, bool closed);
 
 // The point of disk d minimising |a - p| + |p - b| (exact up to the root search).
 Vec2 two_neighbour_step(Vec2 a, Vec2 b, const Disk& d);

@@ -21,17 +21,6 @@ PlanStatus status_from_replay(const Scenario& sc, const Path& path, bool stopped
   return replay(sc, path).complete ? PlanStatus::exact : PlanStatus::approximate;
 }
 
-TerminationCondition::TerminationCondition(double wall_limit_s)
-    : deadline_(std::chrono::steady_clock::now() +
-                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                    std::chrono::duration<double>(wall_limit_s > 0 ? wall_limit_s : 0.0))),
-      has_deadline_(wall_limit_s > 0) {}
-
-bool TerminationCondition::operator()() const {
-  if (interrupt_flag().load(std::memory_order_relaxed)) return true;
-  return has_deadline_ && std::chrono::steady_clock::now() >= deadline_;
-}
-
 std::atomic<bool>& TerminationCondition::interrupt_flag() {
   static std::atomic<bool> flag{false};
   return flag;

@@ -37,18 +37,21 @@ PlanStatus parse_plan_status(const std::string& name, const std::string& field);
 /// or approximate as its replay completes the mission or not.
 PlanStatus status_from_replay(const Scenario& sc, const Path& path, bool stopped);
 
-/// Stops a planner early: a wall-clock limit (0 = none) and the process-wide interrupt flag
-/// (set on Ctrl-C). Planners normally stop on their own iteration budgets, which keeps results
-/// deterministic; this is the safety net.
+/// Stops a planner early: the process-wide interrupt flag (set on Ctrl-C) and, if given, a
+/// caller's own condition (as OMPL's PlannerTerminationCondition wraps a function). Planners
+/// normally stop on their own iteration budgets, which keeps results deterministic; this is
+/// the safety net.
 class TerminationCondition {
  public:
-  explicit TerminationCondition(double wall_limit_s = 0.0);
-  bool operator()() const;  // true: stop now
+  TerminationCondition() = default;
+  explicit TerminationCondition(std::function<bool()> also) : also_(std::move(also)) {}
+  bool operator()() const {  // true: stop now
+    return interrupt_flag().load(std::memory_order_relaxed) || (also_ && also_());
+  }
   static std::atomic<bool>& interrupt_flag();
 
  private:
-  std::chrono::steady_clock::time_point deadline_;
-  bool has_deadline_;
+  std::function<bool()> also_;
 };
 
 /// A declared parameter as bench_all lists, validates and records it: its name, its default

@@ -226,7 +226,10 @@ TEST(Td3Planner, ATrainingResumedFromItsProgressFileEndsAsIfNeverStopped) {
     PlanOutput out;
     int legs = 0;
     do {
-      out = p->solve(sc, 7, TerminationCondition(0.05));  // each leg stops after 50 ms
+      const auto t0 = std::chrono::steady_clock::now();  // each leg stops after 50 ms
+      out = p->solve(sc, 7, TerminationCondition([t0] {
+                       return std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(50);
+                     }));
       ++legs;
     } while (out.status == PlanStatus::timeout && legs < 1000);
     EXPECT_GE(legs, 2) << "never stopped: the test does not test resuming";

@@ -81,7 +81,7 @@ class CetspPlanner final : public Planner {
     Rng rng(seed);
     Search srch = multi_start(sc.start, disks, sc.closed_tour, rng, stop);
     if (n <= o_.exact_max) exact_search(sc.start, disks, sc.closed_tour, stop, srch, out);
-    if (n <= o_.bnb_max) order_search(sc.start, disks, sc.closed_tour, srch, out);
+    if (n <= o_.bnb_max) order_search(sc.start, disks, sc.closed_tour, stop, srch, out);
     geom::IlsOptions io;
     io.kicks = o_.budget;
     const double before = srch.best.length;
@@ -185,10 +185,12 @@ class CetspPlanner final : public Planner {
 
   // The order branch and bound (order_bnb.hpp) pruned by the best tour so far; its best
   // leaf, with the disks it crosses put in place, replaces that tour when shorter.
-  void order_search(Vec2 s, const std::vector<Disk>& disks, bool closed, Search& srch, PlanOutput& out) const {
+  void order_search(Vec2 s, const std::vector<Disk>& disks, bool closed, const TerminationCondition& stop,
+                    Search& srch, PlanOutput& out) const {
     geom::OrderBnbOptions bo;
     bo.node_budget = o_.bnb_nodes;
     bo.upper = srch.best.length;
+    bo.stop = [&stop] { return stop(); };
     const auto r = geom::order_bnb(s, disks, closed, bo);
     out.info["bnb_complete"] = r.complete;
     out.info["bnb_nodes"] = r.nodes;
@@ -206,6 +208,7 @@ class CetspPlanner final : public Planner {
                     Search& srch, PlanOutput& out) const {
     geom::ExactOptions eo;
     eo.node_budget = o_.exact_node_budget;
+    eo.stop = [&stop] { return stop(); };
     const auto ex = geom::exact_cetsp(s, disks, closed, eo);
     out.info["exact_complete"] = ex.complete;
     out.info["exact_lower_m"] = ex.lower;

@@ -21,6 +21,11 @@ std::vector<int> completed_served_order(const Scenario& s, const Path& path, int
   return order;
 }
 
+namespace {
+
+// The shortest touching path visiting the disks of `order` (radius shrunk by the
+// relative `margin`, so each waypoint lies strictly inside its disk), waypoints
+// clamped to the area, back to the start in closed-tour mode. *length: its length.
 Path touching_path(const Scenario& s, const std::vector<int>& order, double margin, double* length) {
   const geom::TouchingResult t = geom::optimise_touching(s.start, s.service_disks(order, 1.0 - margin), s.closed_tour);
   Path path{s.start};
@@ -31,6 +36,8 @@ Path touching_path(const Scenario& s, const std::vector<int>& order, double marg
   if (length) *length = path_length(path);
   return path;
 }
+
+}  // namespace
 
 RouteOrderPlanner::RouteOrderPlanner(std::string base) : base_(std::move(base)) {
   declare_params_of(*make_planner(base_), base_params_);

@@ -15,11 +15,6 @@ namespace uavvlc::hybrid {
 // nearest-neighbour from the last served GU (from the start if none). *appended: how many.
 std::vector<int> completed_served_order(const Scenario& s, const Path& path, int* appended);
 
-// The shortest touching path visiting the disks of `order` (radius shrunk by the
-// relative `margin`, so each waypoint lies strictly inside its disk), waypoints
-// clamped to the area, back to the start in closed-tour mode. *length: its length.
-Path touching_path(const Scenario& s, const std::vector<int>& order, double margin, double* length);
-
 // A base planner (registered name) followed by the optimal route for its served order.
 // Declares the base planner's parameters plus `route_margin`.
 class RouteOrderPlanner final : public Planner {

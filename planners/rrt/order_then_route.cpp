@@ -6,7 +6,6 @@
 namespace uavvlc::rrt {
 
 OrderThenRoutePlanner::OrderThenRoutePlanner(bool simplify) {
-  init_ompl_once();
   route_.simplify = simplify;
   declare_param("rrt_max_iterations", route_.rrt_max_iterations, {1, 10000000},
                 "RRT iterations per leg (the budget; never wall time)");

@@ -20,8 +20,7 @@ void tail_stats(const std::vector<double>& ret, std::size_t from, CurveSummary& 
   s.last_quarter_cv = mean != 0.0 ? s.last_quarter_std / std::abs(mean) : 0.0;
 }
 
-}  // namespace
-
+// The moving average MA_e = mean of ret[e-w+1..e] (fewer at the start), one value per episode.
 std::vector<double> moving_average(const std::vector<double>& ret, int window) {
   std::vector<double> ma(ret.size(), 0.0);
   double acc = 0.0;
@@ -32,6 +31,8 @@ std::vector<double> moving_average(const std::vector<double>& ret, int window) {
   }
   return ma;
 }
+
+}  // namespace
 
 CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len, int window,
                            double band_fraction) {

@@ -34,7 +34,4 @@ void to_json(nlohmann::json& j, const CurveSummary& s);
 CurveSummary analyze_curve(const std::vector<double>& ret, const std::vector<int>& len, int window = 0,
                            double band = 0.05);
 
-/// The moving average MA_e = mean of ret[e-w+1..e] (fewer at the start), one value per episode.
-std::vector<double> moving_average(const std::vector<double>& ret, int window);
-
 }  // namespace uavvlc::td3

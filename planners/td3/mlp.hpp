@@ -40,11 +40,7 @@ class Mlp {
   // sizes = {in, hidden..., out}. PyTorch's nn.Linear default init: W, b ~ U(-1/sqrt(in), 1/sqrt(in)).
   Mlp(const std::vector<int>& sizes, OutputActivation out, std::uint64_t seed);
 
-  int in_dim() const { return sizes_.front(); }
-  int out_dim() const { return sizes_.back(); }
   int layers() const { return static_cast<int>(W_.size()); }
-  const std::vector<int>& sizes() const { return sizes_; }
-  OutputActivation output_activation() const { return out_; }
   std::size_t parameter_count() const;
 
   // Sizes ws for `batch` columns (no allocation when already that size).

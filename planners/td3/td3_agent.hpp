@@ -43,7 +43,6 @@ class Td3Agent {
 
   int state_dim() const { return state_dim_; }
   int action_dim() const { return action_dim_; }
-  const Td3Hyper& hyper() const { return h_; }
 
   // Greedy action pi(s) in [-1, 1]^action_dim.
   VecF act(const VecF& state);
@@ -71,7 +70,6 @@ class Td3Agent {
   Mlp& critic1() { return critic1_; }
   Mlp& critic2() { return critic2_; }
   const Mlp& actor_target() const { return actor_target_; }
-  const Mlp& critic1_target() const { return critic1_target_; }
   const Mlp& critic2_target() const { return critic2_target_; }
 
  private:
