@@ -4,6 +4,7 @@
 
 #include "env/mission.hpp"
 #include "util/errors.hpp"
+#include "util/interrupt.hpp"
 
 namespace uavvlc {
 
@@ -21,10 +22,7 @@ PlanStatus status_from_replay(const Scenario& sc, const Path& path, bool stopped
   return replay(sc, path).complete ? PlanStatus::exact : PlanStatus::approximate;
 }
 
-std::atomic<bool>& TerminationCondition::interrupt_flag() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
+std::atomic<bool>& TerminationCondition::interrupt_flag() { return uavvlc::interrupt_flag(); }
 
 void Planner::declare_param(std::string name, double& field, Range range, std::string help) {
   bind({std::move(name), field, range.min, range.max, {}, std::move(help)},

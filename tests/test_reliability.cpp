@@ -17,7 +17,7 @@
 #include <functional>
 #include <thread>
 
-#include "bench/lib/once_cache.hpp"
+#include "util/once_cache.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/runner.hpp"
 #include "env/channel.hpp"

@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <chrono>
 
-#include "bench/lib/once_cache.hpp"
-#include "util/errors.hpp"
-#include "judge/order_split.hpp"
-#include "util/rng.hpp"
 #include "env/scenario.hpp"
-#include "judge/lower_bound.hpp"
+#include "judge/order_split.hpp"
+#include "judge/verdict.hpp"
 #include "planners/registry.hpp"
+#include "util/errors.hpp"
+#include "util/rng.hpp"
 
 namespace uavvlc {
 
@@ -45,28 +44,6 @@ RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell, co
   return run_scenario(c, sc, cell, progress);
 }
 
-nlohmann::json gap_json(const RunRecord& r) {
-  if (!r.lower_bound_m || !r.replay.complete || !(*r.lower_bound_m > 0)) return nullptr;
-  return r.replay.distance_m / *r.lower_bound_m - 1.0;
-}
-
-namespace {
-// The bound is a pure function of the scenario and costs ~0.3 s at I = 30, while every
-// planner of a sweep flies the same scenarios: compute it once per scenario (and bound
-// budget) per process, also when several threads reach the same scenario at once.
-std::pair<double, nlohmann::json> lower_bound_of(const Scenario& sc, const BenchConfig& c) {
-  static OnceCache<std::string, std::pair<double, nlohmann::json>> memo;
-  const std::string key = nlohmann::json(sc).dump() + std::to_string(c.bound_nodes) + "/" + std::to_string(c.bound_budget_s);
-  return memo.get(key, [&] {
-    judge::LowerBoundOptions opt;
-    opt.bnb_nodes = c.bound_nodes;
-    opt.bnb_time_s = c.bound_budget_s;
-    const auto lb = judge::cetsp_lower_bound(sc, opt);
-    return std::pair<double, nlohmann::json>{lb.value, judge::to_json(lb)};
-  });
-}
-}  // namespace
-
 RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell, const ProgressFile& progress) {
   auto planner = make_planner(cell.planner);
   planner->set_params(c.planners.contains(cell.planner) ? c.planners.at(cell.planner) : nlohmann::json::object());
@@ -85,12 +62,17 @@ RunRecord judge_path(const BenchConfig& c, const Scenario& sc, const Cell& cell,
   r.plan_time_s = plan_time_s;
   r.waypoints = out.path.size();
   r.info = std::move(out.info);
-  r.replay = replay(sc, out.path);  // the judge
   r.scenario = sc;
-  // After Ctrl-C the run is discarded anyway: do not keep the user waiting for its bound.
-  if (c.lower_bound && !TerminationCondition::interrupt_flag().load())
-    std::tie(r.lower_bound_m, r.lower_bound) = lower_bound_of(sc, c);
-  if (c.order_split && r.replay.complete) r.order_optimum_m = order_optimum(sc, r.replay.served_order);
+  judge::JudgeOptions opt;
+  opt.lower_bound = c.lower_bound;
+  opt.bound_nodes = c.bound_nodes;
+  opt.bound_budget_s = c.bound_budget_s;
+  opt.order_split = c.order_split;
+  judge::Verdict v = judge::judge_path(sc, out.path, opt);  // the judge
+  r.replay = std::move(v.replay);
+  r.lower_bound_m = v.lower_bound_m;
+  r.lower_bound = std::move(v.lower_bound);
+  r.order_optimum_m = v.order_optimum_m;
   return r;
 }
 
@@ -112,7 +94,7 @@ nlohmann::json to_json(const RunRecord& r, bool record_path) {
                       {"service_radius_m", r.scenario.service_radius_m},
                       {"reception_radius_m", r.scenario.reception_radius_m},
                       {"lower_bound_m", r.lower_bound_m ? nlohmann::json(*r.lower_bound_m) : nlohmann::json(nullptr)},
-                      {"gap", gap_json(r)},
+                      {"gap", judge::gap_json(r.replay, r.lower_bound_m)},
                       {"lower_bound", r.lower_bound},
                       {"served_order", r.replay.served_order},
                       {"order_optimum_m", r.order_optimum_m ? nlohmann::json(*r.order_optimum_m) : nlohmann::json(nullptr)},

@@ -1,6 +1,6 @@
 #pragma once
 // The sweep: parameters -> scenario -> planner -> path -> mission replay -> metrics.
-// bench/ only wires env/ and planners/; the replay is the only judge.
+// bench/ only wires env/, planners/ and judge/; the replay is the only judge.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -50,11 +50,9 @@ std::uint64_t planner_seed(const Cell& cell);
 RunRecord run_cell(const BenchConfig& c, const Channel& ch, const Cell& cell, const ProgressFile& progress = {});
 // The same on a given scenario (run_cell builds it from the cell; --instance imports it).
 RunRecord run_scenario(const BenchConfig& c, const Scenario& sc, const Cell& cell, const ProgressFile& progress = {});
-// The judging half of run_scenario: replays a planner's output on `sc` and adds the lower
-// bound. bench_all score uses it for paths produced outside the suite.
+// The judging half of run_scenario: the judge's verdict on a planner's output
+// (judge/verdict.hpp) as a run. bench_all score uses it for paths produced outside the suite.
 RunRecord judge_path(const BenchConfig& c, const Scenario& sc, const Cell& cell, PlanOutput out, double plan_time_s);
-// distance / lower_bound - 1, or null when the bound is 0 or not every GU was served.
-nlohmann::json gap_json(const RunRecord& r);
 
 // Every run carries the service and reception radii at its altitude; with
 // record_path also `flown_path` and the full `scenario` (GUs, start, area) so a
