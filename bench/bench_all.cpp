@@ -13,9 +13,11 @@
 #include <iostream>
 #include <optional>
 #include <regex>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
+#include "bench/lib/catalog.hpp"
 #include "bench/lib/config.hpp"
 #include "bench/lib/merge.hpp"
 #include "bench/lib/ompl_log.hpp"
@@ -90,35 +92,60 @@ struct SweepFlags {
   std::string shard_text, resume_file, ompl_prefix, best_known, seeds, threads = "1", td3_episodes, checkpoint = "60";
   std::string progress_dir;
   std::vector<std::string> instances;
-  bool record_paths = false, quiet = false, list = false, closed_tour = false;
+  std::string write_params_md;
+  bool record_paths = false, quiet = false, list = false, json = false, print_params_md = false, closed_tour = false;
   std::vector<std::string> sets;
 };
 
-const char* const kFooter = R"(Subcommand:
-  bench_all merge OUT IN...   combine the --shard documents of one sweep (bench_all merge --help)
-Exit codes: 0 success; 2 bad input or infeasible physics (the message names the field;
-  nothing is written); 130 interrupted by Ctrl-C (the finished runs are written with
-  "complete": false, finish with --resume); 1 internal failure.)";
+// The footer of --help: the subcommands, the environment's parameters (from their declaration)
+// and the exit codes.
+std::string footer() {
+  return "Subcommands:\n"
+         "  bench_all merge OUT IN...        combine the --shard documents of one sweep (bench_all merge --help)\n"
+         "  bench_all score PATHS [--out F]  judge externally produced paths (bench_all score --help)\n"
+         "Environment parameters (--set env.KEY=VALUE; planner parameters: --list-planners):\n" +
+         env_help_text() +
+         "Exit codes: 0 success; 2 bad input or infeasible physics (the message names the field;\n"
+         "  nothing is written); 130 interrupted by Ctrl-C (the finished runs are written with\n"
+         "  \"complete\": false, finish with --resume); 1 internal failure.";
+}
+
+// The range of a td3 planner's `episodes`, which --td3-episodes sets for every variant.
+const ParamInfo& td3_episodes_param() {
+  static const auto planner = make_planner("td3");
+  for (const auto& p : planner->declared_params())
+    if (p.name == "episodes") return p;
+  throw std::logic_error("td3 declares no episodes");
+}
+
+std::string int_range_text(const ParamInfo& p) { return allowed_text(p) + " (default " + p.default_value.dump() + ")"; }
 
 void add_sweep_flags(CLI::App& app, SweepFlags& f) {
   app.get_formatter()->column_width(34);  // every option's text on its own line
-  app.footer(kFooter);
+  app.footer(footer());
   app.add_option("--profile", f.profile, "sweep and budgets: quick (default, minutes) or paper (hours)")->type_name("NAME");
   app.add_option("--preset", f.preset_name, "paper-calibrated (default) or paper-literal")->type_name("NAME");
   app.add_option("--config", f.config_file, "JSON config, or an earlier output (its `config` is used)")->type_name("FILE");
   app.add_option("--planners", f.planners, "comma-separated planner names (see --list-planners)")->type_name("LIST");
   app.add_option("--gu-counts", f.gu_counts, "comma-separated GU counts (default 10,15,20,25,30)")->type_name("LIST");
   app.add_option("--altitudes", f.altitudes, "opt | LIST | START:STOP:STEP (default opt)")->type_name("LIST");
-  app.add_option("--seeds", f.seeds, "seeds 1..N, N in [1, 100000] (default 3)")->type_name("N");
+  app.add_option("--seeds", f.seeds, "seeds 1..N, N in " + int_range_text(sweep_param("seeds")))->type_name("N");
   app.add_option("--out", f.out, "output JSON file, written atomically (default bench.json)")->type_name("FILE");
   app.add_option("--set", f.sets, "override KEY=VALUE, e.g. env.C_th_bps_hz=10")->type_name("KEY=VALUE");
-  app.add_option("--td3-episodes", f.td3_episodes, "training episodes of every td3 variant, in [1, 1000000]")->type_name("N");
+  app.add_option("--td3-episodes", f.td3_episodes,
+                 "training episodes of every td3 variant, in " + int_range_text(td3_episodes_param()))
+      ->type_name("N");
   app.add_flag("--record-paths", f.record_paths, "add each run's replayed path to the JSON");
   app.add_flag("--quiet", f.quiet, "no progress on stderr");
   app.add_option("--instance", f.instances, "CETSP instance files instead of a sweep (one output each)")->type_name("FILE...");
   app.add_option("--best-known", f.best_known, "with --instance: best-known lengths, one per file")->type_name("LIST");
   app.add_flag("--closed-tour", f.closed_tour, "the mission also returns to the start");
   app.add_flag("--list-planners", f.list, "print the planners and their parameters, then exit");
+  app.add_flag("--json", f.json, "with --list-planners: as JSON (name, type, range or choices, default, unit, meaning)");
+  app.add_flag("--print-params-md", f.print_params_md, "print the parameter tables of docs/parameters.md, then exit");
+  app.add_option("--write-params-md", f.write_params_md,
+                 "rewrite the generated tables of this docs/parameters.md in place, then exit")
+      ->type_name("FILE");
   app.add_option("--threads", f.threads, "cells run at once, in [1, 1024]; same results (default 1)")->type_name("N");
   app.add_option("--shard", f.shard_text, "K/N: only the cells k with k % N == K-1 (see merge)")->type_name("K/N");
   app.add_option("--resume", f.resume_file, "skip the cells already in this output of the same config")->type_name("FILE");
@@ -130,13 +157,25 @@ void add_sweep_flags(CLI::App& app, SweepFlags& f) {
       ->type_name("DIR");
 }
 
-void list_planners() {
-  for (const auto& n : planner_names()) {
-    auto p = make_planner(n);
-    std::cout << n << "\n";
-    for (const auto& s : p->declared_params())
-      std::cout << "  " << s.name << " = " << as_written(s.default_value).dump() << "  " << s.help << "\n";
+std::string read_text_file(const std::string& path, const std::string& flag) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(flag + " " + path + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The listings that exit before any sweep: --list-planners [--json], --print-params-md,
+// --write-params-md FILE. Returns false when none was asked for.
+bool print_listing(const SweepFlags& f) {
+  if (f.json && !f.list) throw InputError("--json: only with --list-planners");
+  if (f.list) std::cout << (f.json ? planners_listing_json().dump(1) + "\n" : planners_listing());
+  if (f.print_params_md) std::cout << params_markdown();
+  if (!f.write_params_md.empty()) {
+    const std::string doc = read_text_file(f.write_params_md, "--write-params-md");
+    write_file_atomic(f.write_params_md, with_params_markdown(doc), "--write-params-md");
   }
+  return f.list || f.print_params_md || !f.write_params_md.empty();
 }
 
 // --config FILE: a config object, or a whole bench_all output (its `config` is used).
@@ -166,10 +205,15 @@ BenchConfig build_config(const CLI::App& app, SweepFlags& f) {
   if (!f.planners.empty()) cfg.sweep.planners = parse_name_list(f.planners);
   if (!f.gu_counts.empty()) cfg.sweep.gu_counts = parse_int_list(f.gu_counts, "--gu-counts");
   if (!f.altitudes.empty()) cfg.sweep.altitudes = parse_altitudes(f.altitudes);
-  if (app.count("--seeds")) cfg.sweep.seeds = parse_int_in(f.seeds, "--seeds", 1, 100000);
+  if (app.count("--seeds")) {
+    const auto& b = sweep_param("seeds").bounds;
+    cfg.sweep.seeds = parse_int_in(f.seeds, "--seeds", static_cast<long long>(b.lo), static_cast<long long>(b.hi));
+  }
   if (f.record_paths) cfg.record_paths = true;
   if (app.count("--td3-episodes"))  // sugar for planners.<td3 variant>.episodes
-    merge_config(cfg, {{"planners", td3_budget(parse_int_in(f.td3_episodes, "--td3-episodes", 1, 1000000))}});
+    merge_config(cfg, {{"planners", td3_budget(parse_int_in(f.td3_episodes, "--td3-episodes",
+                                                             static_cast<long long>(td3_episodes_param().bounds.lo),
+                                                             static_cast<long long>(td3_episodes_param().bounds.hi)))}});
   if (f.closed_tour) cfg.closed_tour = true;
   for (const auto& kv : f.sets) merge_config(cfg, set_patch(kv));
   finalize(cfg);
@@ -234,10 +278,7 @@ int run(int argc, char** argv) {
   SweepFlags f;
   add_sweep_flags(app, f);
   if (const auto rc = parse_cli(app, argc, argv)) return *rc;
-  if (f.list) {
-    list_planners();
-    return 0;
-  }
+  if (print_listing(f)) return 0;
   const BenchConfig cfg = build_config(app, f);
   const RunnerOptions opt = runner_options(f);
   const ShardSpec shard = f.shard_text.empty() ? ShardSpec{} : parse_shard(f.shard_text);

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "util/params.hpp"
+
 namespace uavvlc {
 
 struct EnvParams {
@@ -37,6 +39,14 @@ void validate(const EnvParams& p);
 // Applies a JSON object of overrides ({"C_th_bps_hz": 10, ...}) onto `base`,
 // validating every key; returns the result. Throws InputError naming the key.
 EnvParams apply_overrides(EnvParams base, const nlohmann::json& overrides, const std::string& where = "env");
+
+// The declaration of every field (key, unit, range, meaning; the default is the member
+// initializer above), bound to `p`: the one table every check, listing and document reads.
+ParamTable env_param_table(EnvParams& p);
+// The entries of env_param_table, with the paper-calibrated defaults.
+std::vector<ParamInfo> env_param_infos();
+// Every field as JSON, in the table's keys (what to_json writes).
+nlohmann::json json_of_fields(const EnvParams& p);
 
 void to_json(nlohmann::json& j, const EnvParams& p);
 // Strict: every key must be known; missing keys keep the paper-calibrated value.

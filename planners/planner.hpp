@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "geom/geometry.hpp"
+#include "util/params.hpp"
 #include "env/scenario.hpp"
 
 namespace uavvlc {
@@ -41,16 +42,9 @@ class TerminationCondition {
   bool has_deadline_;
 };
 
-/// A declared parameter as bench_all lists, validates and records it: its name, its default
-/// (whose JSON type is the parameter's type), the inclusive range of a number, the choices of a
-/// string. Planner::declare_param fills it in; planners do not write one themselves.
-struct ParamSpec {
-  std::string name;
-  nlohmann::json default_value;
-  double min = 0.0, max = 0.0;
-  std::vector<std::string> choices;
-  std::string help;
-};
+/// A declared parameter as bench_all lists, validates and records it (util/params.hpp):
+/// Planner::declare_param fills it in; planners do not write one themselves.
+using ParamSpec = ParamInfo;
 
 /// Where a long-running planner keeps its progress, so that a stopped process can go on
 /// (bench_all --checkpoint): a file path (the planner may also use PATH.* beside it) and how
@@ -82,7 +76,8 @@ class Planner {
   /// The registered name (planners/planners.def); the registry sets it, do not override.
   virtual std::string name() const { return name_; }
   /// Every parameter bound with declare_param, in declaration order.
-  std::vector<ParamSpec> declared_params() const;
+  /// A copy: callers loop over make_planner(n)->declared_params(), whose planner is gone by then.
+  std::vector<ParamSpec> declared_params() const { return table_.infos(); }
   /// Plans a path from s.start. Stop on own budgets; check stop() in long loops.
   virtual PlanOutput solve(const Scenario& s, std::uint64_t seed, const TerminationCondition& stop) = 0;
 
@@ -107,24 +102,16 @@ class Planner {
     double min, max;
   };
   // Declares a parameter bound to `field`: the field's type is the parameter's type, its current
-  // value the default. Call in the constructor, once per parameter.
-  void declare_param(std::string name, double& field, Range range, std::string help);
-  void declare_param(std::string name, int& field, Range range, std::string help);
+  // value the default. Call in the constructor, once per parameter; `unit` is listed beside it.
+  void declare_param(std::string name, double& field, Range range, std::string help, std::string unit = "");
+  void declare_param(std::string name, int& field, Range range, std::string help, std::string unit = "");
   void declare_param(std::string name, bool& field, std::string help);
   void declare_param(std::string name, std::string& field, std::vector<std::string> choices, std::string help);
   // An enum field declared as a string choice: {{"name", Enum::value}, ...}.
   template <class E>
     requires std::is_enum_v<E>
   void declare_param(std::string name, E& field, std::vector<std::pair<std::string, E>> choices, std::string help) {
-    ParamSpec spec{std::move(name), nlohmann::json(), 0.0, 0.0, {}, std::move(help)};
-    for (const auto& [text, value] : choices) {
-      spec.choices.push_back(text);
-      if (value == field) spec.default_value = text;
-    }
-    bind(std::move(spec), [&field, choices](const nlohmann::json& v) {
-      for (const auto& [text, value] : choices)
-        if (v.get<std::string>() == text) field = value;
-    });
+    table_.add(std::move(name), field, std::move(choices), std::move(help));
   }
 
   // Declares every parameter of `inner` as this planner's own (same names, types, ranges and
@@ -134,29 +121,11 @@ class Planner {
 
  private:
   friend std::unique_ptr<Planner> make_planner(const std::string& name);
-  struct Binding {
-    ParamSpec spec;
-    std::function<void(const nlohmann::json&)> assign;  // writes a validated value into the field
-  };
-  void bind(ParamSpec spec, std::function<void(const nlohmann::json&)> assign);
-  void check(const ParamSpec& spec, const nlohmann::json& value) const;
 
-  std::vector<Binding> bindings_;
+  ParamTable table_;  // every declared parameter, bound to this object's fields
   nlohmann::json overrides_ = nlohmann::json::object();
   std::string name_;
   ProgressFile progress_file_;
 };
 
-// The allocators of the registered planners, one per line of planners/planners.def.
-#define UAVVLC_PLANNER(id) std::unique_ptr<Planner> make_##id();
-#include "planners/planners.def"
-#undef UAVVLC_PLANNER
-
 }  // namespace uavvlc
-
-// Defines the allocator of planner `id` (listed as UAVVLC_PLANNER(id) in planners.def):
-//   UAVVLC_PLANNER_ALLOCATOR(my_planner) { return std::make_unique<MyPlanner>(); }
-// Write it at global scope or directly in namespace uavvlc. Inside an anonymous (or any other)
-// namespace it does not compile ("... not in a namespace surrounding 'uavvlc'"); without its
-// planners.def line neither ("... should have been declared inside 'uavvlc'").
-#define UAVVLC_PLANNER_ALLOCATOR(id) std::unique_ptr<::uavvlc::Planner> uavvlc::make_##id()

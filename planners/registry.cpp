@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "planners/allocators.hpp"
 #include "util/errors.hpp"
 
 namespace uavvlc {
@@ -14,8 +15,10 @@ std::string registered_name(std::string id) {
   return id;
 }
 
-const std::map<std::string, PlannerAllocator>& registry() {
-  static const std::map<std::string, PlannerAllocator> r = {
+// Built on first use from planners.def (the only place the list is expanded); register_planner
+// adds to it.
+std::map<std::string, PlannerAllocator>& registry() {
+  static std::map<std::string, PlannerAllocator> r = {
 #define UAVVLC_PLANNER(id) {registered_name(#id), make_##id},
 #include "planners/planners.def"
 #undef UAVVLC_PLANNER
@@ -42,5 +45,12 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
   planner->name_ = name;
   return planner;
 }
+
+void register_planner(const std::string& name, PlannerAllocator make) {
+  if (!registry().emplace(name, std::move(make)).second)
+    throw std::logic_error("planner \"" + name + "\" is registered twice");
+}
+
+void unregister_planner(const std::string& name) { registry().erase(name); }
 
 }  // namespace uavvlc

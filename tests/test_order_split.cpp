@@ -189,7 +189,7 @@ TEST(OrderSplit, SwitchedOffLeavesTheFieldsNull) {
   EXPECT_TRUE(j["routing_excess"].is_null());
   EXPECT_FALSE(j["served_order"].empty());  // the judge's record stays
   EXPECT_THAT([&] { merge_config(c, {{"order_split", 1}}); },
-              ThrowsMessage<InputError>(HasSubstr("config.order_split must be true or false")));
+              ThrowsMessage<InputError>(HasSubstr("config.order_split has the wrong type: must be true or false")));
 }
 
 TEST(OrderSplit, DocumentSummaryAndTableCarryTheMeanSplit) {

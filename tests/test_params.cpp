@@ -51,9 +51,9 @@ TEST(Params, RejectsWrongTypes) {
 
 TEST(Params, RejectsOutOfRangeNamingTheRange) {
   auto msg = error_of({{"d_max_m", 0}});
-  EXPECT_NE(msg.find("env.d_max_m = 0 is out of range: must be a number (0, 10000]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("env.d_max_m = 0 is out of range: must be a number in (0.0, 10000.0]"), std::string::npos) << msg;
   msg = error_of({{"K_up", 0}});
-  EXPECT_NE(msg.find("env.K_up = 0 is out of range: must be an integer [1, 1000]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("env.K_up = 0 is out of range: must be an integer in [1, 1000]"), std::string::npos) << msg;
   EXPECT_NE(error_of({{"D_m", -5}}).find("env.D_m"), std::string::npos);
   EXPECT_NE(error_of({{"Psi_c_deg", 90}}).find("env.Psi_c_deg"), std::string::npos);
   EXPECT_NE(error_of({{"h_min_m", 0}}).find("env.h_min_m"), std::string::npos);

@@ -253,7 +253,7 @@ TEST(RrtPlanners, ParametersAreDeclaredAndValidated) {
   EXPECT_THAT([&] { p->set_params({{"simplify", 1}}); },
               ThrowsMessage<InputError>(HasSubstr("planners.aco-rrt.simplify has the wrong type: must be true or false")));
   EXPECT_THAT([&] { p->set_params({{"ants", 0}}); },
-              ThrowsMessage<InputError>(HasSubstr("planners.aco-rrt.ants = 0 is out of range: must be an integer in [1.0, 10000.0]")));
+              ThrowsMessage<InputError>(HasSubstr("planners.aco-rrt.ants = 0 is out of range: must be an integer in [1, 10000]")));
   EXPECT_THAT([&] { p->set_params({{"q0", 1.5}}); },
               ThrowsMessage<InputError>(HasSubstr("planners.aco-rrt.q0 = 1.5 is out of range")));
   const auto all = p->params();

@@ -34,7 +34,69 @@ void check_altitude_entry(const nlohmann::json& a) {
   throw InputError("sweep.altitudes: entry " + a.dump() + " must be \"opt\" or an altitude > 0 in metres");
 }
 
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// The dotted key of the first leaf under `key` ({"a": {"b": 1}} under "x": "x.a.b").
+std::string leaf_key(std::string key, const nlohmann::json& v) {
+  const nlohmann::json* at = &v;
+  while (at->is_object() && at->size() == 1) {
+    key += "." + at->begin().key();
+    at = &at->begin().value();
+  }
+  return key;
+}
+
+// "; did you mean planners.scan.margin?" for a key given without its prefix or mistyped.
+std::string suggestion(const std::string& key, const nlohmann::json& v) {
+  const auto near = suggest_key(leaf_key(key, v), known_config_keys());
+  return near ? "; did you mean " + *near + "?" : "";
+}
+
 }  // namespace
+
+// The declaration of bench_all's single-valued top-level keys (the lists of the sweep, `env`
+// and `planners` have their own checks); BenchConfig's member initializers are the defaults.
+ParamTable bench_param_table(BenchConfig& c) {
+  ParamTable t;
+  t.add("profile", c.profile, profile_names(), "sweep and budgets: quick (minutes) or paper (hours)");
+  t.add("preset", c.preset, preset_names(), "environment preset (docs/paper.md); `env` overrides go on top");
+  t.add("record_paths", c.record_paths, "add each run's replayed path (slot ends) and scenario to the JSON");
+  t.add("lower_bound", c.lower_bound, "compute the certified lower bound and gap of every run");
+  t.add("bound_nodes", c.bound_nodes, {0, 1e8}, "the bound's order branch and bound: fixed-order evaluations per scenario");
+  t.add("bound_budget_s", c.bound_budget_s, {0, 1e6},
+        "the bound's wall-clock cap per scenario (0: none; a cap makes it speed-dependent)", "s");
+  t.add("closed_tour", c.closed_tour, "the mission also returns to the start (CETSP closed mode)");
+  t.add("order_split", c.order_split, "order / routing split of every run (judge/order_split.hpp)");
+  return t;
+}
+
+ParamTable sweep_param_table(SweepSpec& s) {
+  ParamTable t;
+  t.add("seeds", s.seeds, {1, 100000}, "seeds 1..N of every (planner, GU count, altitude)");
+  return t;
+}
+
+const ParamInfo& sweep_param(const std::string& name) {
+  static SweepSpec defaults;
+  static const ParamTable table = sweep_param_table(defaults);
+  if (const ParamInfo* p = table.find(name)) return *p;
+  throw std::logic_error("sweep." + name + " is not declared");
+}
+
+std::vector<std::string> known_config_keys() {
+  BenchConfig c;
+  std::vector<std::string> out = bench_param_table(c).names();
+  for (const auto& k : sweep_param_table(c.sweep).names()) out.push_back("sweep." + k);
+  for (const char* k : {"sweep.planners", "sweep.gu_counts", "sweep.altitudes"}) out.push_back(k);
+  for (const auto& p : env_param_infos()) out.push_back("env." + p.name);
+  for (const auto& n : planner_names())
+    for (const auto& p : make_planner(n)->declared_params()) out.push_back("planners." + n + "." + p.name);
+  return out;
+}
 
 double parse_number(const std::string& s, const std::string& field) {
   const auto v = parse_finite(s);
@@ -70,8 +132,8 @@ nlohmann::json profile_json(const std::string& name) {
   if (name == "quick")
     return {{"sweep", {{"planners", {"scan", "greedy-rrt", "greedy-rrt-raw", "aco-rrt", "aco-rrt-raw", "cetsp", "td3", "td3-paper"}},
                        {"gu_counts", {10, 15, 20, 25, 30}}, {"altitudes", {"opt"}}, {"seeds", 3}}},
-            // td3: the planners' default budget of 300 episodes (docs/td3.md: measured cost and success rate).
-            {"planners", td3_budget(300)}};
+            // td3: the planners' declared default budget, 300 episodes (docs/td3.md: measured cost and success rate).
+            {"planners", td3_budget(make_planner("td3")->params().at("episodes").get<int>())}};
   if (name == "paper")
     return {{"sweep", {{"planners", {"scan", "greedy-rrt", "greedy-rrt-raw", "aco-rrt", "aco-rrt-raw", "cetsp", "td3",
                                        "td3-plain", "td3-large", "td3-paper"}},
@@ -157,16 +219,13 @@ void merge_sweep(SweepSpec& sweep, const nlohmann::json& v) {
       if (!sv.is_array() || sv.empty()) throw InputError("config.sweep.altitudes must be a non-empty array");
       for (const auto& a : sv) check_altitude_entry(a);
       sweep.altitudes = sv.get<std::vector<nlohmann::json>>();
-    } else if (sk == "seeds") {
-      if (!sv.is_number_integer() || sv.get<std::int64_t>() < 1 || sv.get<std::int64_t>() > 100000 ||
-          (sv.is_number_unsigned() && sv.get<std::uint64_t>() > 100000u))
-        throw InputError("config.sweep.seeds must be an integer in [1, 100000]");
-      sweep.seeds = sv.get<int>();
+    } else if (sweep_param_table(sweep).find(sk)) {
+      sweep_param_table(sweep).assign({{sk, sv}}, "config.sweep", "a known key");
     } else if (sk == "altitudes_m") {
       // informational (the resolved altitudes), ignored on input
     } else {
-      throw InputError("config.sweep." + sk +
-                       " is not a known key; known: planners, gu_counts, altitudes, seeds");
+      throw InputError("config.sweep." + sk + " is not a known key; known: planners, gu_counts, altitudes, " +
+                       join_names(sweep_param_table(sweep).names()) + suggestion("sweep." + sk, sv));
     }
   }
 }
@@ -174,16 +233,10 @@ void merge_sweep(SweepSpec& sweep, const nlohmann::json& v) {
 
 void merge_config(BenchConfig& c, const nlohmann::json& patch) {
   if (!patch.is_object()) throw InputError("config must be a JSON object");
+  const ParamTable table = bench_param_table(c);
+  nlohmann::json values = nlohmann::json::object();  // the keys of the table, checked together below
   for (const auto& [key, v] : patch.items()) {
-    if (key == "profile") {
-      if (!v.is_string()) throw InputError("config.profile must be a string: paper or quick");
-      profile_json(v.get<std::string>());  // validates the name
-      c.profile = v.get<std::string>();
-    } else if (key == "preset") {
-      if (!v.is_string()) throw InputError("config.preset must be a string: paper-calibrated or paper-literal");
-      preset(v.get<std::string>());
-      c.preset = v.get<std::string>();
-    } else if (key == "env") {
+    if (key == "env") {
       if (!v.is_object()) throw InputError("config.env must be an object of parameter overrides");
       apply_overrides(EnvParams{}, v, "env");  // validates each key now
       for (const auto& [k, x] : v.items()) c.env_overrides[k] = x;
@@ -195,39 +248,21 @@ void merge_config(BenchConfig& c, const nlohmann::json& patch) {
       }
     } else if (key == "sweep") {
       merge_sweep(c.sweep, v);
-    } else if (key == "record_paths") {
-      if (!v.is_boolean()) throw InputError("config.record_paths must be true or false");
-      c.record_paths = v.get<bool>();
-    } else if (key == "lower_bound") {
-      if (!v.is_boolean()) throw InputError("config.lower_bound must be true or false");
-      c.lower_bound = v.get<bool>();
-    } else if (key == "order_split") {
-      if (!v.is_boolean()) throw InputError("config.order_split must be true or false");
-      c.order_split = v.get<bool>();
-    } else if (key == "bound_nodes") {
-      if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > 100000000)
-        throw InputError("config.bound_nodes must be an integer in [0, 100000000]");
-      c.bound_nodes = v.get<long>();
-    } else if (key == "bound_budget_s") {
-      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0 || v.get<double>() > 1e6)
-        throw InputError("config.bound_budget_s must be a number of seconds in [0, 1e6]");
-      c.bound_budget_s = v.get<double>();
-    } else if (key == "closed_tour") {
-      if (!v.is_boolean()) throw InputError("config.closed_tour must be true or false");
-      c.closed_tour = v.get<bool>();
     } else if (key == "build" || key == "resolved" || key == "instance") {
       // informational, written by bench_all; ignored on input
+    } else if (table.find(key)) {
+      values[key] = v;
     } else {
-      throw InputError("config." + key +
-                       " is not a known key; known: profile, preset, env, planners, sweep, record_paths, lower_bound, bound_nodes, bound_budget_s, closed_tour, order_split");
+      throw InputError("config." + key + " is not a known key; known: " + join_names(table.names()) +
+                       ", env, planners, sweep" + suggestion(key, v));
     }
   }
+  table.assign(values, "config", "a known key");
 }
 
 void finalize(BenchConfig& c) {
   c.env = apply_overrides(preset(c.preset), c.env_overrides, "env");
-  if (c.sweep.seeds < 1 || c.sweep.seeds > 100000)
-    throw InputError("seeds = " + std::to_string(c.sweep.seeds) + " is out of range: must be an integer in [1, 100000]");
+  sweep_param_table(c.sweep).check({{"seeds", c.sweep.seeds}}, "sweep");
   for (int I : c.sweep.gu_counts)
     if (I < 1 || I > kMaxGuCount)
       throw InputError("gu_counts: " + std::to_string(I) + " is out of range: must be an integer in [1, " +
@@ -276,21 +311,14 @@ void to_json(nlohmann::json& j, const BenchConfig& c) {
     p->set_params(c.planners.contains(n) ? c.planners.at(n) : nlohmann::json::object());
     planners[n] = as_written(p->params());  // every parameter with its value in force
   }
-  j = {{"profile", c.profile},
-       {"preset", c.preset},
-       {"env", c.env},
-       {"planners", planners},
-       {"sweep",
-        {{"planners", c.sweep.planners},
-         {"gu_counts", c.sweep.gu_counts},
-         {"altitudes", c.sweep.altitudes},
-         {"seeds", c.sweep.seeds}}},
-       {"record_paths", c.record_paths},
-       {"lower_bound", c.lower_bound},
-       {"bound_nodes", c.bound_nodes},
-       {"bound_budget_s", c.bound_budget_s},
-       {"closed_tour", c.closed_tour},
-       {"order_split", c.order_split}};
+  BenchConfig copy = c;  // the table binds to fields it could write; this one only reads them
+  j = bench_param_table(copy).values();
+  j["env"] = c.env;
+  j["planners"] = planners;
+  j["sweep"] = sweep_param_table(copy.sweep).values();
+  j["sweep"]["planners"] = c.sweep.planners;
+  j["sweep"]["gu_counts"] = c.sweep.gu_counts;
+  j["sweep"]["altitudes"] = c.sweep.altitudes;
 }
 
 }  // namespace uavvlc

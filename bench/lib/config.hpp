@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "env/params.hpp"
+#include "util/params.hpp"
 
 namespace uavvlc {
 
@@ -34,6 +35,17 @@ struct BenchConfig {
   bool closed_tour = false;   // the mission also returns to the start (CETSP closed mode)
   bool order_split = true;    // order / routing split of every run (judge/order_split.hpp)
 };
+
+// The declaration of the config's single-valued top-level keys (profile, preset, record_paths,
+// lower_bound, bound_nodes, bound_budget_s, closed_tour, order_split), bound to c's fields.
+ParamTable bench_param_table(BenchConfig& c);
+// The declaration of the sweep's single-valued keys (seeds), bound to s's fields.
+ParamTable sweep_param_table(SweepSpec& s);
+// One declared sweep key with its default (e.g. "seeds": the --seeds range comes from it).
+const ParamInfo& sweep_param(const std::string& name);
+// Every key a config can set, dotted ("lower_bound", "sweep.seeds", "env.K_up",
+// "planners.scan.margin"): what an unknown key is compared with to suggest the one meant.
+std::vector<std::string> known_config_keys();
 
 std::vector<std::string> profile_names();
 // The profile as a config JSON object (sweep, planner budgets).

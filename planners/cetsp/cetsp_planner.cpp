@@ -27,6 +27,7 @@
 #include "geom/order.hpp"
 #include "geom/touching.hpp"
 #include "planners/planner.hpp"
+#include "planners/allocators.hpp"
 
 namespace uavvlc {
 namespace {

@@ -15,6 +15,7 @@
 #include "util/rng.hpp"
 #include "planners/rrt/aco.hpp"
 #include "planners/rrt/order_then_route.hpp"
+#include "planners/allocators.hpp"
 
 namespace uavvlc {
 namespace {

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "planners/rrt/order_then_route.hpp"
+#include "planners/allocators.hpp"
 
 namespace uavvlc {
 namespace {

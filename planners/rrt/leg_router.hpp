@@ -28,12 +28,14 @@
 
 namespace uavvlc::rrt {
 
+// Filled from the planners' declared routing parameters (RouteOptions, order_then_route.cpp's
+// leg_options): no default of its own, so that none can differ from the declared one.
 struct LegRouterOptions {
-  double range_m = 2.0;          // RRT range
-  double goal_bias = 0.05;       // probability that a sample is drawn in the goal disk
-  int max_iterations = 5000;     // RRT iterations per leg
-  double disk_margin_m = 0.01;   // goal disk radius = service radius - margin
-  bool simplify = true;          // OMPL PathSimplifier::simplifyMax on each leg
+  double range_m{};        // RRT range
+  double goal_bias{};      // probability that a sample is drawn in the goal disk
+  int max_iterations{};    // RRT iterations per leg
+  double disk_margin_m{};  // goal disk radius = service radius - margin
+  bool simplify{};         // OMPL PathSimplifier::simplifyMax on each leg
 };
 
 struct LegResult {

@@ -16,7 +16,8 @@ namespace uavvlc::rrt {
 // Next GU to visit from position `at`, among those with open[i] true (at least one).
 using VisitPolicy = std::function<int(Vec2 at, const std::vector<char>& open)>;
 
-// The routing parameters, shared by every order-then-route planner.
+// The routing parameters, shared by every order-then-route planner: their defaults, which
+// OrderThenRoutePlanner's constructor declares (LegRouterOptions is filled from them).
 struct RouteOptions {
   int rrt_max_iterations = 5000;
   double range_factor = 1.0, goal_bias = 0.05, disk_margin_m = 0.01;

@@ -15,6 +15,7 @@
 
 #include "util/errors.hpp"
 #include "planners/planner.hpp"
+#include "planners/allocators.hpp"
 
 namespace uavvlc {
 namespace {

@@ -21,6 +21,7 @@
 #include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
 #include "planners/td3/training.hpp"
+#include "planners/allocators.hpp"
 
 namespace uavvlc {
 namespace {
@@ -49,11 +50,19 @@ enum class ExplSchedule { episode, budget };
 enum class HeadingNoise { clip, wrap };
 enum class Select { best, final };
 
-// Every parameter of a TD3 planner; Td3Planner's constructor binds each to its name.
+// "64,64" for {64, 64}: how the `hidden` parameter spells Td3Hyper's layer widths.
+std::string widths_text(const std::vector<int>& widths) {
+  std::string out;
+  for (int w : widths) out += (out.empty() ? "" : ",") + std::to_string(w);
+  return out;
+}
+
+// Every parameter of a TD3 planner; Td3Planner's constructor binds each to its name. Where
+// Td3Hyper (the engine's own struct) has the value, the default is read from it, not repeated.
 struct Td3Options {
   int episodes = 300, step_cap = 300;
   AtCap at_cap = AtCap::bootstrap;
-  std::string hidden = "64,64";
+  std::string hidden = widths_text(Td3Hyper{}.actor_hidden);
   PheromoneReward reward;  // kappa_cov, kappa_dis, rho, P_ob, kappa_r_dis, rho_guide
   RewardForm reward_form = RewardForm::difference;
   ConForm con_form = ConForm::printed;

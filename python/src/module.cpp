@@ -7,6 +7,7 @@
 
 #include <cstring>
 
+#include "bench/lib/catalog.hpp"
 #include "bench/lib/config.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/score.hpp"
@@ -291,6 +292,9 @@ PYBIND11_MODULE(_core, m) {
   bind_mission(m);
   bind_pheromone_env(m);
   m.def("planner_names", &planner_names);
+  m.def("param_catalog", [] { return to_py(param_catalog()); },
+        "Every declared parameter (env, config, sweep, each planner): name, type, unit, range or choices, default, "
+        "meaning; what bench_all --list-planners --json and docs/parameters.md show.");
   m.def("planner_params", [](const std::string& name, const py::object& overrides) {
     auto p = make_planner(name);
     p->set_params(overrides.is_none() ? json::object() : from_py(overrides));

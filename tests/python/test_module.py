@@ -88,3 +88,15 @@ def test_the_module_imports_after_cmake_install(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=str(tmp_path))
     assert r.returncode == 0, r.stderr
     assert r.stdout.split() == [str(site / "uavvlc" / "__init__.py"), "3"]
+
+
+def test_param_catalog_is_the_declaration_bench_all_lists(bench_all):
+    cat = uavvlc.param_catalog()
+    env = {p["name"]: p for p in cat["env"]}
+    assert env["K_up"]["type"] == "integer" and env["K_up"]["range"] == [1, 1000]
+    assert set(env) == set(uavvlc.params().to_dict())
+    assert set(cat["planners"]) == set(uavvlc.planner_names())
+    for name, entries in cat["planners"].items():
+        assert {p["name"] for p in entries} == set(uavvlc.planner_params(name)), name
+    r = run([bench_all, "--list-planners", "--json"])
+    assert json.loads(r.stdout) == cat["planners"]
