@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "env/params.hpp"
+#include "judge/lower_bound.hpp"
 #include "util/params.hpp"
 
 namespace uavvlc {
@@ -30,8 +31,10 @@ struct BenchConfig {
   SweepSpec sweep;
   bool record_paths = false;  // add each run's replayed path (slot ends) to the JSON
   bool lower_bound = true;    // compute the certified lower bound and gap of every run
-  long bound_nodes = 3000;    // the bound's order branch and bound: fixed-order evaluations per scenario
-  double bound_budget_s = 0;  // and its wall-clock cap per scenario (0: none; a cap makes it speed-dependent)
+  // The bound's order branch and bound: fixed-order evaluations per scenario, and its wall-clock
+  // cap (0: none; a cap makes it speed-dependent). The judge's own defaults, not repeated here.
+  long bound_nodes = judge::LowerBoundOptions{}.bnb_nodes;
+  double bound_budget_s = judge::LowerBoundOptions{}.bnb_time_s;
   bool closed_tour = false;   // the mission also returns to the start (CETSP closed mode)
   bool order_split = true;    // order / routing split of every run (judge/order_split.hpp)
 };

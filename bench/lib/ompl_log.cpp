@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "bench/lib/report.hpp"
+#include "planners/registry.hpp"
 #include "util/errors.hpp"
 
 namespace uavvlc {
@@ -39,6 +40,26 @@ std::string ompl_type(const nlohmann::json& v) {
   if (v.is_number_integer()) return "INTEGER";
   if (v.is_number()) return "REAL";
   return "VARCHAR(128)";
+}
+
+std::string ompl_type(ParamType t) {
+  switch (t) {
+    case ParamType::boolean: return "BOOLEAN";
+    case ParamType::integer: return "INTEGER";
+    case ParamType::number: return "REAL";
+    case ParamType::string: return "VARCHAR(128)";
+  }
+  return "VARCHAR(128)";
+}
+
+// Each parameter's OMPL type from the planner's declaration where this build knows the planner
+// (a number parameter given as 1 is still REAL); a document from another build may name others.
+std::map<std::string, std::string> declared_types(const std::string& planner) {
+  std::map<std::string, std::string> out;
+  const auto names = planner_names();
+  if (std::find(names.begin(), names.end(), planner) == names.end()) return out;
+  for (const auto& p : make_planner(planner)->declared_params()) out[p.name] = ompl_type(p.type);
+  return out;
 }
 
 // One property column: its OMPL name and how a run provides it.
@@ -157,8 +178,9 @@ void write_planner(std::ostream& o, const std::string& p, const Runs& prs, const
   const auto params = config.contains("planners") && config["planners"].contains(p) ? config["planners"][p]
                                                                                      : nlohmann::json::object();
   o << params.size() << " common properties\n";
+  const auto types = declared_types(p);
   for (const auto& [k, v] : params.items())
-    o << k << " " << ompl_type(v) << " = " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
+    o << k << " " << (types.count(k) ? types.at(k) : ompl_type(v)) << " = " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
   bool gap = false, lb = false;
   for (const auto* r : prs) {
     gap = gap || r->contains("gap");

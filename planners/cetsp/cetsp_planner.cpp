@@ -39,7 +39,8 @@ using geom::TouchingResult;
 struct CetspOptions {
   double margin = 1e-6;
   int starts = 8, held_karp_max = 12, max_rounds = 20, exact_max = 8, exact_node_budget = 40000, reinsert_max = 14,
-      bnb_max = 40, bnb_nodes = 3000, budget = 300;
+      bnb_max = 40, bnb_nodes = 3000;
+  int budget = geom::IlsOptions{}.kicks;  // the search's own default number of kicks (300)
 };
 
 /// cetsp: multi-start order and touching-point search for the Close-Enough TSP (see above).

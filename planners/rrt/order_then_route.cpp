@@ -14,7 +14,7 @@ OrderThenRoutePlanner::OrderThenRoutePlanner(bool simplify) {
                 "RRT range (longest tree edge) = range_factor * d_max");
   declare_param("goal_bias", route_.goal_bias, {0.0, 1.0}, "probability that an RRT sample is drawn in the goal disk");
   declare_param("disk_margin_m", route_.disk_margin_m, {0.0, 1.0},
-                "goal disk = service disk shrunk by this many metres (the last waypoint of a leg lies inside it)");
+                "goal disk = service disk shrunk by this many metres (the last waypoint of a leg lies inside it)", "m");
   declare_param("simplify", route_.simplify, "shorten each leg with OMPL's PathSimplifier::simplifyMax (the paper does not say; the -raw variants: off)");
 }
 
