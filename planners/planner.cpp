@@ -1,7 +1,5 @@
 #include "planners/planner.hpp"
 
-#include <cmath>
-
 #include "util/errors.hpp"
 
 namespace uavvlc {

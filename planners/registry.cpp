@@ -4,6 +4,7 @@
 
 #include "planners/allocators.hpp"
 #include "util/errors.hpp"
+#include "util/params.hpp"
 
 namespace uavvlc {
 namespace {
@@ -39,7 +40,9 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
   if (it == registry().end()) {
     std::string known;
     for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("planner \"" + name + "\" is unknown: must be one of " + known);
+    const auto near = suggest_key(name, planner_names());
+    throw InputError("planner \"" + name + "\" is unknown: must be one of " + known +
+                     (near ? "; did you mean " + *near + "?" : ""));
   }
   auto planner = it->second();
   planner->name_ = name;

@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -173,4 +176,22 @@ TEST(BenchAllListing, HelpListsTheSubcommandsAndTheEnvironment) {
   EXPECT_THAT(r.output, HasSubstr("bench_all score PATHS"));
   for (const auto& p : env_param_infos()) EXPECT_THAT(r.output, HasSubstr("  " + p.name + " ")) << p.name;
   EXPECT_THAT(r.output, HasSubstr("N in [1, 100000] (default 3)"));
+}
+
+TEST(BenchAllListing, WriteParamsMdRewritesOnlyTheMarkedPart) {
+  const auto printed = uavvlc::testing::run_bench_all("--print-params-md");
+  ASSERT_EQ(printed.code, 0) << printed.output;
+  EXPECT_EQ(printed.output, params_markdown());
+  const auto file = std::filesystem::temp_directory_path() / ("uavvlc_params_md_" + std::to_string(::getpid()) + ".md");
+  std::ofstream(file) << "# before\n" << kParamsBegin << "\nstale\n" << kParamsEnd << "\nafter\n";
+  ASSERT_EQ(uavvlc::testing::run_bench_all("--write-params-md " + file.string()).code, 0);
+  std::stringstream text;
+  text << std::ifstream(file).rdbuf();
+  EXPECT_EQ(text.str(), std::string("# before\n") + kParamsBegin + "\n" + params_markdown() + kParamsEnd + "\nafter\n");
+  std::ofstream(file) << "no markers\n";
+  const auto r = uavvlc::testing::run_bench_all("--write-params-md " + file.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.output, HasSubstr("lacks the markers"));
+  std::filesystem::remove(file);
+  EXPECT_EQ(uavvlc::testing::run_bench_all("--json").code, 2);  // only with --list-planners
 }
