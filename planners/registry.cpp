@@ -2,7 +2,9 @@
 
 #include <map>
 
+#include "planners/allocators.hpp"
 #include "util/errors.hpp"
+#include "util/params.hpp"
 
 namespace uavvlc {
 namespace {
@@ -14,8 +16,10 @@ std::string registered_name(std::string id) {
   return id;
 }
 
-const std::map<std::string, PlannerAllocator>& registry() {
-  static const std::map<std::string, PlannerAllocator> r = {
+// Built on first use from planners.def (the only place the list is expanded); register_planner
+// adds to it.
+std::map<std::string, PlannerAllocator>& registry() {
+  static std::map<std::string, PlannerAllocator> r = {
 #define UAVVLC_PLANNER(id) {registered_name(#id), make_##id},
 #include "planners/planners.def"
 #undef UAVVLC_PLANNER
@@ -36,11 +40,20 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
   if (it == registry().end()) {
     std::string known;
     for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("planner \"" + name + "\" is unknown: must be one of " + known);
+    const auto near = suggest_key(name, planner_names());
+    throw InputError("planner \"" + name + "\" is unknown: must be one of " + known +
+                     (near ? "; did you mean " + *near + "?" : ""));
   }
   auto planner = it->second();
   planner->name_ = name;
   return planner;
 }
+
+void register_planner(const std::string& name, PlannerAllocator make) {
+  if (!registry().emplace(name, std::move(make)).second)
+    throw std::logic_error("planner \"" + name + "\" is registered twice");
+}
+
+void unregister_planner(const std::string& name) { registry().erase(name); }
 
 }  // namespace uavvlc

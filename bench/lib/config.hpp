@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "env/params.hpp"
+#include "judge/lower_bound.hpp"
+#include "util/params.hpp"
 
 namespace uavvlc {
 
@@ -29,12 +31,27 @@ struct BenchConfig {
   SweepSpec sweep;
   bool record_paths = false;  // add each run's replayed path (slot ends) to the JSON
   bool lower_bound = true;    // compute the certified lower bound and gap of every run
-  long bound_nodes = 3000;    // the bound's order branch and bound: fixed-order evaluations per scenario
-  double bound_budget_s = 0;  // and its wall-clock cap per scenario (0: none; a cap makes it speed-dependent)
+  // The bound's order branch and bound: fixed-order evaluations per scenario, and its wall-clock
+  // cap (0: none; a cap makes it speed-dependent). The judge's own defaults, not repeated here.
+  long bound_nodes = judge::LowerBoundOptions{}.bnb_nodes;
+  double bound_budget_s = judge::LowerBoundOptions{}.bnb_time_s;
   bool closed_tour = false;   // the mission also returns to the start (CETSP closed mode)
   bool order_split = true;    // order / routing split of every run (judge/order_split.hpp)
 };
 
+// The declaration of the config's single-valued top-level keys (profile, preset, record_paths,
+// lower_bound, bound_nodes, bound_budget_s, closed_tour, order_split), bound to c's fields.
+ParamTable bench_param_table(BenchConfig& c);
+// The declaration of the sweep's single-valued keys (seeds), bound to s's fields.
+ParamTable sweep_param_table(SweepSpec& s);
+// One declared sweep key with its default (e.g. "seeds": the --seeds range comes from it).
+const ParamInfo& sweep_param(const std::string& name);
+// Every key a config can set, dotted ("lower_bound", "sweep.seeds", "env.K_up",
+// "planners.scan.margin"): what an unknown key is compared with to suggest the one meant.
+std::vector<std::string> known_config_keys();
+
+// The profiles' names, for the `profile` key's choices.
+std::vector<std::string> profile_names();
 // The profile as a config JSON object (sweep, planner budgets).
 nlohmann::json profile_json(const std::string& name);
 // {"td3": {"episodes": n}, "td3-plain": ..., ...}: one training budget for every

@@ -6,6 +6,7 @@
 
 #include "geom/order.hpp"
 #include "planners/rrt/order_then_route.hpp"
+#include "planners/allocators.hpp"
 
 namespace uavvlc {
 namespace {
