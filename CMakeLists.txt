@@ -106,7 +106,25 @@ if(UAVVLC_SANITIZE)
 else()
   set(UAVVLC_SANITIZE_BOOL false)
 endif()
+if(XSMM_FOUND)
+  set(UAVVLC_XSMM_VERSION "${XSMM_VERSION}")
+else()
+  set(UAVVLC_XSMM_VERSION "")
+endif()
+# Every flag the compiler sees from this file (add_compile_options), e.g. -march=native:
+# CMAKE_CXX_FLAGS alone does not hold them.
+get_directory_property(_uavvlc_options COMPILE_OPTIONS)
+list(JOIN _uavvlc_options " " UAVVLC_COMPILE_OPTIONS)
 configure_file(bench/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
+# The git commit and dirty flag, looked up at every build (not only at configure time), so a
+# binary never claims an older commit than the one it was compiled from.
+find_package(Git QUIET)
+add_custom_target(uavvlc_git_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE}
+          -DIN=${CMAKE_SOURCE_DIR}/bench/git_info.hpp.in -DOUT=${CMAKE_BINARY_DIR}/generated/git_info.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_info.hpp
+  COMMENT "git commit of the source tree (provenance)" VERBATIM)
 
 # The layers, lowest first (docs/architecture.md); a layer includes only those below it,
 # which tools/check_layers.py checks over every source file (the `layers` test).
@@ -148,6 +166,7 @@ file(GLOB UAVVLC_BENCH_SRC CONFIGURE_DEPENDS bench/lib/*.cpp)
 add_library(uavvlc_bench STATIC ${UAVVLC_BENCH_SRC})
 target_include_directories(uavvlc_bench PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(uavvlc_bench PUBLIC uavvlc_planners uavvlc_judge)
+add_dependencies(uavvlc_bench uavvlc_git_info)
 
 add_executable(bench_all bench/bench_all.cpp)
 target_link_libraries(bench_all PRIVATE uavvlc_bench CLI11::CLI11)
@@ -245,11 +264,16 @@ if(Python3_FOUND AND pybind11_FOUND)
   # The C++ side of the binding's bit-identity test (tests/python/test_env_binding.py).
   add_executable(pheromone_trace tests/python/pheromone_trace.cpp)
   target_link_libraries(pheromone_trace PRIVATE uavvlc_planners)
-  add_dependencies(uavvlc_core bench_all pheromone_trace)
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;UAVVLC_BENCH_ALL=$<TARGET_FILE:bench_all>;UAVVLC_PHEROMONE_TRACE=$<TARGET_FILE:pheromone_trace>;UAVVLC_BUILD_DIR=${CMAKE_BINARY_DIR};UAVVLC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  # The documents against their data (tools/doc_numbers.py, docs/statistics.md): fails when a
+  # number README.md or docs/ quote differs from the committed JSON it is generated from.
+  add_test(NAME doc_numbers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/doc_numbers.py --check)
+  set_tests_properties(doc_numbers PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  add_dependencies(uavvlc_core bench_all pheromone_trace)
 else()
   message(STATUS "uavvlc Python module not built (needs pybind11-dev and python3-dev; never in sanitized builds)")
 endif()

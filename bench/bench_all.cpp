@@ -94,8 +94,9 @@ struct SweepFlags {
   std::vector<std::string> sets;
 };
 
-const char* const kFooter = R"(Subcommand:
+const char* const kFooter = R"(Subcommands:
   bench_all merge OUT IN...   combine the --shard documents of one sweep (bench_all merge --help)
+  bench_all score PATHS       judge externally produced paths by the same replay (bench_all score --help)
 Exit codes: 0 success; 2 bad input or infeasible physics (the message names the field;
   nothing is written); 130 interrupted by Ctrl-C (the finished runs are written with
   "complete": false, finish with --resume); 1 internal failure.)";
@@ -252,21 +253,23 @@ int run(int argc, char** argv) {
 int run_merge(int argc, char** argv) {
   CLI::App app{"bench_all merge: combines the shard documents of one sweep into the unsharded document"};
   app.get_formatter()->column_width(34);
-  app.footer("Exit codes: 0 success; 2 bad input (a missing, repeated or incomplete shard; the message names it); "
-             "1 internal failure.");
+  app.footer("Exit codes: 0 success; 2 bad input (a missing, repeated or incomplete shard, or shards of different "
+             "builds without --allow-mixed-builds; the message names it); 1 internal failure.");
   std::string out, ompl_prefix;
   std::vector<std::string> inputs;
-  bool quiet = false;
+  bool quiet = false, allow_mixed = false;
   app.add_option("OUT", out, "merged document (written atomically)")->required();
   app.add_option("IN", inputs, "shard documents (--shard 1/N .. N/N), any order")->required();
   app.add_option("--ompl-log", ompl_prefix, "also write OMPL benchmark logs PREFIX.I<I>.h<h>.log");
+  app.add_flag("--allow-mixed-builds", allow_mixed,
+               "merge shards made by different commits or builds (each shard's provenance is kept)");
   app.add_flag("--quiet", quiet, "no table on stdout");
   if (const auto rc = parse_cli(app, argc, argv)) return *rc;
   check_writable(out);
   if (!ompl_prefix.empty()) check_writable(ompl_prefix + ".log", "--ompl-log");
   std::vector<nlohmann::json> docs;
   for (const auto& f : inputs) docs.push_back(read_json_file(f, "merge IN"));
-  const auto doc = merge_documents(docs, inputs);
+  const auto doc = merge_documents(docs, inputs, allow_mixed);
   write_file_atomic(out, doc.dump(1) + "\n");
   if (!ompl_prefix.empty()) write_ompl_logs(doc, ompl_prefix);
   if (!quiet) std::cout << paper_table(doc.at("summary"));

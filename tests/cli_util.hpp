@@ -73,4 +73,10 @@ inline nlohmann::json read_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(f);
 }
 
+// Two runs of one sweep differ in their provenance (date, producer): compared without it.
+inline nlohmann::json no_provenance(nlohmann::json doc) {
+  if (doc.is_object()) doc.erase("provenance");
+  return doc;
+}
+
 }  // namespace uavvlc::testing

@@ -65,7 +65,7 @@ TEST(SweepRunner, ThreadCountDoesNotChangeTheDocument) {
   ASSERT_EQ(da["runs"].size(), 12u);
   EXPECT_EQ(strip_timings(da["runs"]).dump(), strip_timings(db["runs"]).dump());
   EXPECT_EQ(strip_timings(da["summary"]).dump(), strip_timings(db["summary"]).dump());
-  EXPECT_EQ(strip_timings(da).dump(), strip_timings(db).dump());
+  EXPECT_EQ(strip_timings(no_provenance(da)).dump(), strip_timings(no_provenance(db)).dump());
   EXPECT_EQ(da["complete"], true);
   fs::remove_all(dir);
 }
@@ -87,7 +87,9 @@ TEST(SweepRunner, ShardsMergeToTheUnshardedDocument) {
   ASSERT_EQ(r.code, 0) << r.output;
   const auto full = read_json(dir / "full.json"), merged = read_json(dir / "merged.json");
   EXPECT_EQ(strip_timings(merged["runs"]).dump(), strip_timings(full["runs"]).dump());
-  EXPECT_EQ(strip_timings(merged).dump(), strip_timings(full).dump());
+  EXPECT_EQ(strip_timings(no_provenance(merged)).dump(), strip_timings(no_provenance(full)).dump());
+  EXPECT_EQ(merged["provenance"]["commit"], full["provenance"]["commit"]);
+  EXPECT_EQ(merged["provenance"]["build"], full["provenance"]["build"]);
 
   // A shard missing, twice the same shard, an unfinished shard: exit 2 naming it.
   auto m = run_bench_all("merge " + (dir / "x.json").string() + " " + (dir / "s1.json").string() + " " +

@@ -23,6 +23,7 @@ import copy
 import json
 import math
 import os
+import re
 import sys
 import time
 
@@ -40,6 +41,32 @@ import uavvlc
 from uavvlc.gym import UavVlcEnv
 
 PLANNER = "td3-torch"
+
+
+def blas_kernel():
+    """The BLAS torch runs on and the variables that pick its kernel: Debian's OpenBLAS chooses
+    its kernel per CPU unless OPENBLAS_CORETYPE forces one, which changes the speed."""
+    show = torch.__config__.show()
+    info = re.search(r"BLAS_INFO=([^,\s]+)", show)
+    cap = re.search(r"CPU capability usage: (\S+)", show)
+    try:  # the BLAS shared objects actually loaded (the alternatives link decides which)
+        with open("/proc/self/maps") as f:
+            libs = sorted({ln.split()[-1] for ln in f if "blas" in ln.lower() and ln.split()[-1].startswith("/")})
+    except OSError:
+        libs = []
+    env = {k: os.environ[k] for k in sorted(os.environ) if k.startswith(("OPENBLAS_", "GOTO", "MKL_", "OMP_"))}
+    return {"blas": info.group(1) if info else "unknown", "blas_libraries": [os.path.realpath(x) for x in libs],
+            "cpu_capability": cap.group(1) if cap else "unknown", "environment": env}
+
+
+def provenance(argv, params=None):
+    """uavvlc's provenance (commit and build of the bound C++ code) and this trainer's: Python,
+    NumPy and PyTorch versions, torch threads, BLAS kernel, the command and resolved parameters."""
+    p = uavvlc.provenance("tools/td3_torch.py")
+    p["python"] = {"python": sys.version.split()[0], "numpy": np.__version__, "torch": torch.__version__,
+                   "torch_threads": torch.get_num_threads(), **blas_kernel()}
+    p["run"] = {"argv": list(argv), "td3_params": params}
+    return p
 
 
 class Actor(nn.Module):
@@ -357,6 +384,16 @@ def compare_group(runs_a, runs_b):
     return out
 
 
+def sources_provenance(files):
+    """Each compared document's commit and build (None for one older than provenance)."""
+    out = {}
+    for f in files:
+        with open(f) as fh:
+            p = json.load(fh).get("provenance")
+        out[f] = None if p is None else {k: p.get(k) for k in ("commit", "dirty", "build", "paths_provenance")}
+    return out
+
+
 def compare(argv):
     """td3_torch.py compare CPP.json[,CPP2.json...] TORCH.json OUT.json: the side-by-side statistics
     (several C++ documents are joined by (I, seed), a later one's cell replacing an earlier's)."""
@@ -375,7 +412,8 @@ def compare(argv):
     except (OSError, ValueError, KeyError) as e:
         print(f"td3_torch compare: error: {e}", file=sys.stderr)
         return 2
-    result = {"by_gu_count": {}, "all": compare_group(a, b), "sources": argv[:2],
+    result = {"provenance": provenance(["compare"] + list(argv)), "by_gu_count": {}, "all": compare_group(a, b),
+              "sources": argv[:2], "sources_provenance": sources_provenance(argv[0].split(",") + [argv[1]]),
               "difference": "td3-torch minus td3, over cells where both served every GU",
               "ci": "percentile bootstrap, 10000 resamples of the paired differences (rel: td3-torch / td3 - 1)",
               "sign_test": "exact two-sided sign test of the paired differences",
@@ -419,8 +457,11 @@ def time_updates(argv):
         agent.update(rng)
         n += 1
     rate = n / (time.process_time() - t0)
+    k = blas_kernel()
     print(f"updates_per_s={rate:.1f} ms_per_update={1000.0 / rate:.3f} hidden={a.hidden}x{a.hidden} "
-          f"state_dim={a.state_dim} batch={p['batch']} buffer={a.buffer} torch_threads=1")
+          f"state_dim={a.state_dim} batch={p['batch']} buffer={a.buffer} torch_threads={torch.get_num_threads()} "
+          f"torch={torch.__version__} blas={k['blas']} cpu_capability={k['cpu_capability']} "
+          f"blas_env={json.dumps(k['environment'], separators=(',', ':'))}")
     return 0
 
 
@@ -456,7 +497,7 @@ def main(argv=None):
                     continue
                 entry = train(g, seed, overrides or None, a.max_steps, log)
                 done.append(entry)
-                uavvlc.write_paths(a.out, done)
+                uavvlc.write_paths(a.out, done, provenance=provenance(argv, p))
                 if log:
                     i = entry["info"]
                     log(f"{PLANNER} I={g} seed={seed}: served {i['greedy_served']}/{g}, "

@@ -136,6 +136,7 @@ std::string format(const std::vector<Difference>& diffs, std::size_t max_rows) {
 json pinned(const json& document) {
   json out = strip_timings(document);
   if (out.contains("config") && out["config"].is_object()) out["config"].erase("build");
+  if (out.is_object()) out.erase("provenance");  // commit and date change with every build
   return out;
 }
 

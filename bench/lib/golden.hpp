@@ -5,7 +5,7 @@
 // Comparison rules: integers, booleans, strings and nulls exactly; a number that is a float
 // on either side within a relative tolerance (1e-9 by default: only a real change trips it,
 // not a last-bit difference of another summation order); a key or array element present on
-// one side only is a difference. Wall-clock timings and `config.build` are not pinned.
+// one side only is a difference. Wall-clock timings, `config.build` and `provenance` are not pinned.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -33,7 +33,7 @@ std::vector<Difference> diff(const nlohmann::json& old_doc, const nlohmann::json
 /// A table of at most `max_rows` differences (and how many more there are).
 std::string format(const std::vector<Difference>& diffs, std::size_t max_rows = 60);
 
-/// The part of a bench document that is pinned: without timings and without `config.build`.
+/// The part of a bench document that is pinned: without timings, `config.build` and `provenance`.
 nlohmann::json pinned(const nlohmann::json& document);
 
 /// The facts of `config.build` that decide whether pinned values can be expected to hold

@@ -126,6 +126,7 @@ nlohmann::json run_instance(const BenchConfig& user_cfg, const std::string& file
   nlohmann::json summary = summarize(runs);
   add_split_means(runs, summary);
   return {{"schema", kSchema},
+          {"provenance", provenance_json("bench_all --instance")},
           {"config", config},
           {"instance",
            {{"file", file},

@@ -1,9 +1,9 @@
 #include "bench/lib/merge.hpp"
 
-#include <iostream>
 #include <map>
 
 #include "bench/lib/config.hpp"
+#include "bench/lib/platform.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
@@ -74,11 +74,63 @@ Results place_runs(const std::vector<nlohmann::json>& docs, const std::vector<st
   return results;
 }
 
+// The code that made a shard: its provenance's identity, or for a document written before
+// provenance existed, its config.build alone.
+nlohmann::json shard_identity(const nlohmann::json& doc) {
+  nlohmann::json id = provenance_identity(doc);
+  if (!id.is_null()) return id;
+  return {{"config.build", doc["config"].value("build", nlohmann::json())}};
+}
+
+// The first field in which two identities differ, "commit: a vs b", for the refusal message.
+std::string identity_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const auto& [k, v] : a.items())
+    if (!b.contains(k) || b[k] != v) return k + ": " + v.dump() + " vs " + (b.contains(k) ? b[k].dump() : "none");
+  for (const auto& [k, v] : b.items())
+    if (!a.contains(k)) return k + ": none vs " + v.dump();
+  return "";
+}
+
+// The merged document's provenance: that of the shards when one build made them all (else the
+// merging binary's, marked mixed_builds), with every shard's own provenance kept in `shards`.
+nlohmann::json merged_provenance(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names,
+                                 bool allow_mixed) {
+  bool mixed = false;
+  for (std::size_t i = 1; i < docs.size(); ++i) {
+    const std::string d = identity_difference(shard_identity(docs[0]), shard_identity(docs[i]));
+    if (d.empty()) continue;
+    if (!allow_mixed)
+      throw InputError("merge: " + names[i] + " was made by a different build from " + names[0] + " (provenance " + d +
+                       "); --allow-mixed-builds merges them anyway and keeps each shard's provenance");
+    mixed = true;
+  }
+  const nlohmann::json here = provenance_json("bench_all merge");
+  const bool have = docs[0].contains("provenance") && docs[0]["provenance"].is_object();
+  nlohmann::json out = (!mixed && have) ? docs[0]["provenance"] : here;
+  if (!have && !mixed) {  // shards older than provenance: their commit is not known
+    out["commit"] = "unknown";
+    out["dirty"] = "unknown";
+    out["build"] = docs[0]["config"].value("build", nlohmann::json());
+  }
+  out.erase("shards");
+  out["mixed_builds"] = mixed;
+  out["merged_by"] = here;
+  nlohmann::json shards = nlohmann::json::array();
+  for (std::size_t i = 0; i < docs.size(); ++i)
+    shards.push_back({{"file", names[i]},
+                      {"shard", docs[i].value("shard", nlohmann::json())},
+                      {"provenance", docs[i].value("provenance", nlohmann::json())}});
+  out["shards"] = shards;
+  return out;
+}
+
 }  // namespace
 
-nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names) {
+nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names,
+                               bool allow_mixed_builds) {
   if (docs.empty()) throw InputError("merge: needs at least one shard document");
   check_shards(docs, names);
+  const nlohmann::json provenance = merged_provenance(docs, names, allow_mixed_builds);  // before any work
   // Rebuild the sweep from the shared config, exactly as bench_all --config does.
   BenchConfig cfg;
   merge_config(cfg, docs[0]["config"]);
@@ -91,10 +143,7 @@ nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const st
   nlohmann::json doc = sweep_document(cfg, ch, alts, cells, ShardSpec{}, results);
   // The shards' build, not the merging binary's: the numbers come from there.
   if (docs[0]["config"].contains("build")) doc["config"]["build"] = docs[0]["config"]["build"];
-  for (std::size_t i = 1; i < docs.size(); ++i)
-    if (docs[i]["config"].value("build", nlohmann::json()) != docs[0]["config"].value("build", nlohmann::json()))
-      std::cerr << "bench_all merge: warning: " << names[i] << " was built differently from " << names[0]
-                << " (config.build); the merged config.build is " << names[0] << "'s\n";
+  doc["provenance"] = provenance;
   return doc;
 }
 

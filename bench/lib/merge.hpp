@@ -12,7 +12,10 @@ namespace uavvlc {
 
 // `names` label the documents in messages (file paths). InputError when a document is
 // not a complete bench document, the configs differ, the shard specs do not cover
-// 1..N exactly once, or a cell is missing or repeated.
-nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names);
+// 1..N exactly once, or a cell is missing or repeated; also when the shards were made by
+// different builds (provenance: commit, dirty flag, build, libraries) unless
+// `allow_mixed_builds`. The merged `provenance` keeps every shard's own in `shards`.
+nlohmann::json merge_documents(const std::vector<nlohmann::json>& docs, const std::vector<std::string>& names,
+                               bool allow_mixed_builds = false);
 
 }  // namespace uavvlc

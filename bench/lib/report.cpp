@@ -112,8 +112,10 @@ nlohmann::json make_document(const BenchConfig& c, const Channel& ch, const std:
   annotate_order_split(split_runs);  // best known over the whole document (shards merged)
   nlohmann::json summary = summarize(split_runs);
   add_split_means(split_runs, summary);
-  return {{"schema", kSchema}, {"config", config}, {"derived", derived_json(ch)}, {"runs", split_runs},
-          {"summary", summary}, {"gap_by_planner", gap_by_planner(split_runs)}};
+  return {{"schema", kSchema},       {"provenance", provenance_json("bench_all")},
+          {"config", config},         {"derived", derived_json(ch)},
+          {"runs", split_runs},       {"summary", summary},
+          {"gap_by_planner", gap_by_planner(split_runs)}};
 }
 
 nlohmann::json gap_by_planner(const nlohmann::json& runs) {

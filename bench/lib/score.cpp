@@ -226,7 +226,9 @@ std::pair<BenchConfig, std::vector<Entry>> validate(const nlohmann::json& doc) {
   if (!doc.is_object() || !doc.contains("schema") || doc.at("schema") != kPathsSchema)
     fail("schema", std::string("must be \"") + kPathsSchema + "\"");
   for (const auto& [k, v] : doc.items())
-    if (k != "schema" && k != "config" && k != "paths") fail(k, "is not a known key; known: schema, config, paths");
+    if (k != "schema" && k != "config" && k != "paths" && k != "provenance")
+      fail(k, "is not a known key; known: schema, config, paths, provenance");
+  if (doc.contains("provenance") && !doc.at("provenance").is_object()) fail("provenance", "must be an object");
   BenchConfig cfg = paths_config(doc);
   const Channel ch(cfg.env);
   auto entries = parse_entries(doc, cfg, ch);
@@ -342,8 +344,12 @@ nlohmann::json score_paths(const nlohmann::json& doc, bool record_paths) {
   config["planners"] = nlohmann::json::object();
   config["scored_paths"] = true;
   config["build"] = build_info_json();
-  return {{"schema", kSchema},        {"config", config},           {"derived", derived_json(ch)}, {"runs", runs},
-          {"summary", summarize(runs)}, {"gap_by_planner", gap_by_planner(runs)}};
+  nlohmann::json provenance = provenance_json("bench_all score");
+  // Who made the paths (a Python trainer, another suite): the paths file's own provenance.
+  provenance["paths_provenance"] = doc.value("provenance", nlohmann::json());
+  return {{"schema", kSchema},        {"provenance", provenance},   {"config", config},
+          {"derived", derived_json(ch)}, {"runs", runs},           {"summary", summarize(runs)},
+          {"gap_by_planner", gap_by_planner(runs)}};
 }
 
 }  // namespace uavvlc

@@ -1,9 +1,13 @@
 #include "planners/td3/checkpoint.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "util/errors.hpp"
 
@@ -152,13 +156,26 @@ struct Reader {
 }  // namespace
 
 void save_checkpoint(Td3Agent& agent, const std::string& path, bool with_buffer) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError("checkpoint " + path + ": cannot be written");
-  out.write(kMagic, sizeof(kMagic) - 1);
-  Writer w{out};
-  w.raw(kVersion);
-  CheckpointAccess::visit(agent, w, with_buffer);
-  if (!out) throw InputError("checkpoint " + path + ": write failed");
+  // Written beside the target, then renamed over it: a reader (or a --resume after a kill in
+  // the middle of a save) sees the previous checkpoint or the new one, never a part.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("checkpoint " + path + ": cannot be written");
+    out.write(kMagic, sizeof(kMagic) - 1);
+    Writer w{out};
+    w.raw(kVersion);
+    CheckpointAccess::visit(agent, w, with_buffer);
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError("checkpoint " + path + ": write failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError("checkpoint " + path + ": cannot be written (rename failed)");
+  }
 }
 
 void load_checkpoint(Td3Agent& agent, const std::string& path, bool with_buffer) {

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "bench/lib/config.hpp"
+#include "bench/lib/platform.hpp"
 #include "bench/lib/report.hpp"
 #include "bench/lib/score.hpp"
 #include "env/channel.hpp"
@@ -302,6 +303,9 @@ PYBIND11_MODULE(_core, m) {
         "The td3 planners' learning-curve summary (planners/td3/learning_curve.hpp) of episode returns "
         "(and lengths in slots): convergence_episode, convergence_steps, peak, final_drop, last-quarter cv, ...; "
         "window = 0 is the planners' moving-average window max(10, episodes / 20); band: the planners' 0.05 of the range");
+  m.def("provenance", [](const std::string& producer) { return to_py(provenance_json(producer)); },
+        py::arg("producer") = "uavvlc (Python)",
+        "The provenance of this build of the module (commit, dirty flag, build, libraries, cores, date).");
   m.def("score_paths", [](const py::object& doc, bool record) { return to_py(score_paths(from_py(doc), record)); },
         py::arg("paths_doc"), py::arg("record_paths") = false, "bench_all score on a uavvlc.paths/1 object.");
   m.attr("PATHS_SCHEMA") = kPathsSchema;

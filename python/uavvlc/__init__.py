@@ -9,11 +9,11 @@ _core). Nothing here re-implements a rule of the simulator.
 """
 from uavvlc._core import (BENCH_SCHEMA, PATHS_SCHEMA, EnvParams, InfeasibleError, InputError, Mission,
                           PheromoneEnv, Scenario, analyze_curve, derived, describe_env_fields, make_scenario, params,
-                          params_from_config, planner_names, planner_params, preset_names, replay,
-                          score_paths)
+                          params_from_config, planner_names, planner_params, preset_names, provenance,
+                          replay, score_paths)
 from uavvlc.paths import path_entry, paths_document, score, write_paths
 
 __all__ = ["BENCH_SCHEMA", "PATHS_SCHEMA", "EnvParams", "InfeasibleError", "InputError", "Mission", "PheromoneEnv",
            "Scenario", "analyze_curve", "derived", "describe_env_fields", "make_scenario", "params", "params_from_config",
-           "planner_names", "planner_params", "preset_names", "replay", "score_paths", "path_entry",
+           "planner_names", "planner_params", "preset_names", "provenance", "replay", "score_paths", "path_entry",
            "paths_document", "score", "write_paths"]

@@ -25,8 +25,10 @@ def path_entry(planner, gu_count, seed, waypoints, altitude="opt", plan_time_s=N
     return e
 
 
-def paths_document(entries, preset=None, env=None, closed_tour=False):
-    """The paths file as a dict; `preset` / `env` overrides define the scenarios as in bench_all."""
+def paths_document(entries, preset=None, env=None, closed_tour=False, provenance=None):
+    """The paths file as a dict; `preset` / `env` overrides define the scenarios as in bench_all.
+    `provenance` says who made the paths (default: this module's build, uavvlc.provenance());
+    `bench_all score` keeps it as provenance.paths_provenance."""
     config = {}
     if preset is not None:
         config["preset"] = preset
@@ -34,7 +36,9 @@ def paths_document(entries, preset=None, env=None, closed_tour=False):
         config["env"] = dict(env)
     if closed_tour:
         config["closed_tour"] = True
-    return {"schema": _core.PATHS_SCHEMA, "config": config, "paths": list(entries)}
+    if provenance is None:
+        provenance = _core.provenance("uavvlc.paths_document (Python)")
+    return {"schema": _core.PATHS_SCHEMA, "provenance": provenance, "config": config, "paths": list(entries)}
 
 
 def _first_non_finite(value, where):
@@ -51,16 +55,16 @@ def _first_non_finite(value, where):
 
 def _check_finite(doc):
     # JSON has no NaN or Infinity (json.dump would write them anyway, and bench_all score refuses them).
-    for key in ("config", "paths"):
+    for key in ("config", "paths", "provenance"):
         found = _first_non_finite(doc.get(key), key)
         if found:
             raise ValueError(f"{found[0]}: {found[1]} is not a number; JSON has no NaN or Infinity, "
                              "and bench_all score refuses it (coordinates must be finite, in [0, D])")
 
 
-def write_paths(file, entries, preset=None, env=None, closed_tour=False):
+def write_paths(file, entries, preset=None, env=None, closed_tour=False, provenance=None):
     """Writes the paths file atomically (temporary file, then rename)."""
-    doc = paths_document(entries, preset, env, closed_tour)
+    doc = paths_document(entries, preset, env, closed_tour, provenance)
     _check_finite(doc)
     folder = os.path.dirname(os.path.abspath(file))
     fd, tmp = tempfile.mkstemp(prefix=".paths.", dir=folder)
@@ -76,6 +80,6 @@ def write_paths(file, entries, preset=None, env=None, closed_tour=False):
     return file
 
 
-def score(entries, preset=None, env=None, closed_tour=False, record_paths=False):
+def score(entries, preset=None, env=None, closed_tour=False, record_paths=False, provenance=None):
     """`bench_all score` in process: the uavvlc.bench/1 document of these entries."""
-    return _core.score_paths(paths_document(entries, preset, env, closed_tour), record_paths)
+    return _core.score_paths(paths_document(entries, preset, env, closed_tour, provenance), record_paths)

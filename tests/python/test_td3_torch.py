@@ -11,6 +11,18 @@ from conftest import SOURCE, run
 TOOL = os.path.join(SOURCE, "tools", "td3_torch.py")
 
 
+def torch_version():
+    import torch
+    return torch.__version__
+
+
+def test_the_module_and_its_paths_files_carry_provenance(tmp_path):
+    p = uavvlc.provenance("x")
+    assert p["producer"] == "x" and p["commit"] and p["build"]["vector"]["bits"] in (64, 128, 256, 512)
+    f = uavvlc.write_paths(str(tmp_path / "p.json"), [uavvlc.path_entry("mine", 5, 1, [[0, 0], [1, 1]])])
+    assert json.loads(open(f).read())["provenance"]["commit"] == p["commit"]
+
+
 def test_a_few_hundred_training_steps_give_a_scorable_td3_torch_path(bench_all, tmp_path):
     paths, out = tmp_path / "paths.json", tmp_path / "scored.json"
     cmd = [sys.executable, TOOL, "--gu-counts", "5", "--seeds", "1", "--episodes", "4", "--max-steps", "400",
@@ -24,10 +36,19 @@ def test_a_few_hundred_training_steps_give_a_scorable_td3_torch_path(bench_all, 
     lc = e["info"]["learning_curve"]
     assert len(lc["episode_length"]) == len(lc["episode_return"]) == e["info"]["episodes_run"]
     assert e["info"]["curve"] == uavvlc.analyze_curve(lc["episode_return"], lc["episode_length"])
+    # Who made the paths: the bound C++ build's commit and build, the trainer's libraries and settings.
+    prov = doc["provenance"]
+    assert prov["commit"] and "build" in prov and prov["producer"] == "tools/td3_torch.py"
+    assert prov["python"]["torch"] == torch_version() and prov["python"]["torch_threads"] == 1
+    assert "blas" in prov["python"] and "environment" in prov["python"]
+    assert prov["run"]["td3_params"]["batch"] == 32 and "--episodes" in prov["run"]["argv"]
     r = run([bench_all, "score", str(paths), "--out", str(out), "--quiet"])
     assert r.returncode == 0, r.stderr
-    run_ = json.loads(out.read_text())["runs"][0]
+    scored = json.loads(out.read_text())
+    run_ = scored["runs"][0]
     assert run_["planner"] == "td3-torch" and run_["waypoints"] == len(e["waypoints"])
+    assert scored["provenance"]["producer"] == "bench_all score"
+    assert scored["provenance"]["paths_provenance"] == prov
     # Resuming skips the finished run.
     r = run(cmd, env=dict(os.environ))
     assert r.returncode == 0 and json.loads(paths.read_text()) == doc
