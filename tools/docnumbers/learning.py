@@ -1,0 +1,67 @@
+"""Fig. 2(c) numbers: convergence per seed of the three reward designs (I = 10), at 300 episodes
+(results/main.json + learning.json, the planner's own rule as recorded) and at 8000 episodes
+(results/paper-budget/fig2c.json: 90% of the rise of the 50-episode mean, uavvlc.analyze_curve)."""
+DESIGNS = ["td3", "td3-plain", "td3-large"]
+
+
+def curve_runs(docs_list, gu_count=10):
+    out = {}
+    for d in docs_list:
+        for r in d["runs"]:
+            if r["planner"] in DESIGNS and r["gu_count"] == gu_count and "learning_curve" in r.get("info", {}):
+                out[(r["planner"], r["seed"])] = r
+    return out
+
+
+def rise90(run):
+    """(episode, slots) at which the 50-episode mean has made 90% of its rise (paper-budget.md section 3)."""
+    import uavvlc  # the planners' rule, bound from C++ (needs PYTHONPATH=build/python)
+    lc = run["info"]["learning_curve"]
+    c = uavvlc.analyze_curve(lc["episode_return"], lc["episode_length"], 50, 0.1)
+    return c["convergence_episode"], c["convergence_steps"]
+
+
+def ordering(per_seed):
+    """Seeds on which td3 converges before td3-plain, and those on which it does not."""
+    before = [s for s, v in sorted(per_seed.items()) if v["td3"] < v["td3-plain"]]
+    after = [s for s, v in sorted(per_seed.items()) if v["td3"] >= v["td3-plain"]]
+    return before, after
+
+
+def seeds_text(seeds):
+    return ", ".join(str(s) for s in seeds) if seeds else "none"
+
+
+def fig2c(docs):
+    short = curve_runs([docs["main"], docs["learning"]])
+    long = curve_runs([docs["fig2c"]])
+    seeds = sorted({s for _, s in short})
+    s300 = {s: {p: short[(p, s)]["info"]["convergence_episode"] for p in DESIGNS} for s in seeds}
+    s8000 = {s: {p: rise90(long[(p, s)])[0] for p in DESIGNS} for s in sorted({s for _, s in long})}
+    served = {p: sum(short[(p, s)]["served_all"] for s in seeds) for p in DESIGNS}
+    served8 = {p: sum(long[(p, s)]["served_all"] for s in s8000) for p in DESIGNS}
+    b3, a3 = ordering(s300)
+    b8, a8 = ordering(s8000)
+
+    def row(table, p):
+        return ", ".join(str(table[s][p]) for s in sorted(table))
+    return f"""Fig. 2(c), I = 10, convergence episode per seed (seeds {seeds_text(seeds)}):
+
+- 300 episodes, the planner's rule (`info.convergence_episode`): td3 {row(s300, "td3")}, td3-plain
+  {row(s300, "td3-plain")}, td3-large {row(s300, "td3-large")}; greedy roll-outs serving every GU: td3 {served["td3"]}/{len(seeds)},
+  td3-plain {served["td3-plain"]}/{len(seeds)}, td3-large {served["td3-large"]}/{len(seeds)}. td3 converges before td3-plain on seeds
+  {seeds_text(b3)}; not on {seeds_text(a3)}.
+- 8000 episodes (`results/paper-budget/fig2c.json`, 90% of the rise of the 50-episode mean):
+  td3 {row(s8000, "td3")}, td3-plain {row(s8000, "td3-plain")}, td3-large {row(s8000, "td3-large")}; serving every GU:
+  td3 {served8["td3"]}/{len(s8000)}, td3-plain {served8["td3-plain"]}/{len(s8000)}, td3-large {served8["td3-large"]}/{len(s8000)}. td3 converges before
+  td3-plain on seeds {seeds_text(b8)}; not on {seeds_text(a8)}.
+
+With 3 seeds and the ordering {"holding on every seed" if not a3 and not a8 else "reversed on seed(s) " + seeds_text(sorted(set(a3) | set(a8)))},
+the paper's ordering (pheromone before original) is {"seen on every seed" if not a3 and not a8 else "seen on average, not on every seed"};
+the large reward converges early to a policy that does not serve every GU."""
+
+
+def fig2c_verdict(docs):
+    """One line for the README: the ordering per seed at both budgets."""
+    text = fig2c(docs)
+    return text.split("\n\n")[-1].replace("\n", " ") + " Per seed: [docs/paper.md](docs/paper.md)."
