@@ -57,6 +57,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # reading the committed FILE.json.gz documents (util/gzip.hpp)
 # libxsmm (Debian's libxsmm-dev): JIT-compiled small products for the TD3 networks, used
 # only where they give the bits of planners/td3/gemm.hpp's kernels (gemm.hpp says how).
 # Optional: without it the kernels alone run, with the same results. Off in the sanitizer
@@ -132,7 +133,7 @@ add_custom_target(uavvlc_git_info
 file(GLOB UAVVLC_UTIL_SRC CONFIGURE_DEPENDS util/*.cpp)
 add_library(uavvlc_util STATIC ${UAVVLC_UTIL_SRC})
 target_include_directories(uavvlc_util PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(uavvlc_util PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(uavvlc_util PUBLIC nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # geom/: plane geometry, visiting orders and tours through disks. Knows nothing of the VLC model.
 file(GLOB UAVVLC_GEOM_SRC CONFIGURE_DEPENDS geom/*.cpp)

@@ -25,6 +25,7 @@ Distances are means over runs that served every GU (as the bench summary), std w
 Writes PNG and SVG per figure, table.md (planner x I) and report.md. Exit 2 on bad input.
 """
 import argparse
+import gzip
 import json
 import math
 import os
@@ -75,11 +76,12 @@ OPTIONAL_RUN_FIELDS = {"flown_path": (is_points, "a list of [x, y]"),
 def load(path):
     """Parses and validates one bench JSON; InputError names the file and the field."""
     try:
-        with open(path, encoding="utf-8") as f:
+        # FILE.json.gz: the large committed documents are stored compressed (results/README.md).
+        with (gzip.open if path.endswith(".gz") else open)(path, "rt", encoding="utf-8") as f:
             doc = json.load(f)
     except OSError as e:
-        raise InputError(f"{path}: cannot be read: {e.strerror}")
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InputError(f"{path}: cannot be read: {e.strerror or e}")
+    except (json.JSONDecodeError, UnicodeDecodeError, EOFError) as e:
         raise InputError(f"{path}: malformed JSON: {e}")
     if not isinstance(doc, dict):
         raise InputError(f"{path}: must be a JSON object (a bench_all output), got {type(doc).__name__}")

@@ -12,7 +12,7 @@ case "$mode" in bench|test|build) ;; *) echo "usage: bash tools/suite.sh bench|t
 # libraries at link time without depending on them).
 pkgs=(cmake ninja-build g++ pkg-config libompl-dev libboost-serialization-dev libboost-filesystem-dev
       libboost-system-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-      libcli11-dev python3 python3-matplotlib python3-numpy parallel ompl-demos sqlite3
+      libcli11-dev zlib1g-dev python3 python3-matplotlib python3-numpy parallel ompl-demos sqlite3
       pybind11-dev python3-pybind11 python3-dev python3-pytest python3-torch libxsmm-dev)
 if command -v dpkg-query >/dev/null && command -v apt-get >/dev/null; then
   missing=()

@@ -20,6 +20,7 @@ Exit codes: 0 done, 2 bad input, 130 interrupted.
 """
 import argparse
 import copy
+import gzip
 import json
 import math
 import os
@@ -384,11 +385,16 @@ def compare_group(runs_a, runs_b):
     return out
 
 
+def open_json(path):
+    """A document, plain or gzip-compressed (FILE.json.gz)."""
+    return gzip.open(path, "rt", encoding="utf-8") if path.endswith(".gz") else open(path, encoding="utf-8")
+
+
 def sources_provenance(files):
     """Each compared document's commit and build (None for one older than provenance)."""
     out = {}
     for f in files:
-        with open(f) as fh:
+        with open_json(f) as fh:
             p = json.load(fh).get("provenance")
         out[f] = None if p is None else {k: p.get(k) for k in ("commit", "dirty", "build", "paths_provenance")}
     return out
@@ -404,7 +410,7 @@ def compare(argv):
     def runs_of(files, planner):
         runs = {}
         for f in files:
-            with open(f) as fh:
+            with open_json(f) as fh:
                 runs.update({(r["gu_count"], r["seed"]): r for r in json.load(fh)["runs"] if r["planner"] == planner})
         return runs
     try:

@@ -18,6 +18,7 @@
 
 #include "bench/lib/report.hpp"
 #include "util/errors.hpp"
+#include "util/gzip.hpp"
 #include "planners/planner.hpp"
 
 namespace uavvlc {
@@ -116,15 +117,14 @@ constexpr int kMaxJsonDepth = 64;
 nlohmann::json read_json_file(const std::string& path, const std::string& flag) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(flag + " " + path + ": cannot be read (a folder)");
-  std::ifstream f(path);
-  if (!f) throw InputError(flag + " " + path + ": cannot be read");
+  const std::string text = read_file_maybe_gzip(path, flag);  // FILE.json or FILE.json.gz
   const auto shallow = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
     if (depth > kMaxJsonDepth)
       throw InputError(flag + " " + path + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     return true;
   };
   try {
-    return nlohmann::json::parse(f, shallow);
+    return nlohmann::json::parse(text, shallow);
   } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError(flag + " " + path + ": malformed JSON: " + e.what());
   }

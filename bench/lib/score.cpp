@@ -19,6 +19,7 @@
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
 #include "util/errors.hpp"
+#include "util/gzip.hpp"
 #include "env/scenario.hpp"
 
 namespace uavvlc {
@@ -315,11 +316,7 @@ nlohmann::json read_paths_file(const std::string& path) {
   const std::string name = "score PATHS " + path;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(name + ": cannot be read (a folder)");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(name + ": cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (f.bad()) throw InputError(name + ": cannot be read");
-  return parse_paths_text(text, name);
+  return parse_paths_text(read_file_maybe_gzip(path, "score PATHS"), name);  // plain or .gz
 }
 
 std::size_t check_paths(const nlohmann::json& doc) { return validate(doc).second.size(); }

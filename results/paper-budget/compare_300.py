@@ -4,13 +4,22 @@ baselines (results/paper-budget/raw_rrt_300.json) on the same scenarios (I, seed
 Distances: mean ± std over the seeds that served every GU; gains: mean over the seeds where
 td3 served every GU of (baseline - td3) / baseline, paired by seed.
     /usr/bin/python3 results/paper-budget/compare_300.py > results/paper-budget/raw_rrt_300.md"""
+import gzip
 import json
 import os
 import statistics as st
 
+
+def load_json(path):
+    """A committed document: FILE.json, or FILE.json.gz as the large ones are stored."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        path += ".gz"
+    with (gzip.open if path.endswith(".gz") else open)(path, "rt", encoding="utf-8") as f:
+        return json.load(f)
+
 here = os.path.dirname(os.path.abspath(__file__))
-main = json.load(open(os.path.join(here, "..", "main.json")))
-raw = json.load(open(os.path.join(here, "raw_rrt_300.json")))
+main = load_json(os.path.join(here, "..", "main.json"))
+raw = load_json(os.path.join(here, "raw_rrt_300.json"))
 
 
 def runs(doc, planner):

@@ -14,9 +14,19 @@ planners' step_cap), mean critic loss, mean Q1 over the update batches (q_mean; 
 documents from before it), the share of greedy evaluations that served every GU and the best of their distances, and the cumulative
 environment steps (time slots) at the block's end.
 """
+import gzip
 import json
+import os
 import statistics as st
 import sys
+
+
+def load_json(path):
+    """A committed document: FILE.json, or FILE.json.gz as the large ones are stored."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        path += ".gz"
+    with (gzip.open if path.endswith(".gz") else open)(path, "rt", encoding="utf-8") as f:
+        return json.load(f)
 
 
 STEP_CAP = 300  # the td3 planners' default step_cap; --step-cap N when a sweep changed it
@@ -63,7 +73,7 @@ def fmt(v):
 def table(paths, window, band):
     """One row per td3 run, then per planner the mean of each numeric column (distance over runs
     that served every GU)."""
-    runs = [r for p in paths for r in json.load(open(p))["runs"] if "learning_curve" in r.get("info", {})]
+    runs = [r for p in paths for r in load_json(p)["runs"] if "learning_curve" in r.get("info", {})]
     runs.sort(key=lambda r: (r["planner"], r["gu_count"], r["seed"]))
     tag = f"w={window}, band {band:g}"
     columns = COLUMNS[:7] + ([f"convergence episode ({tag})", f"steps ({tag})"] if window else []) + COLUMNS[7:]
@@ -98,7 +108,7 @@ def main(argv):
             STEP_CAP = int(argv[1])
         argv = argv[2:]
     for path in argv:
-        doc = json.load(open(path))
+        doc = load_json(path)
         for r in doc["runs"]:
             info = r.get("info", {})
             if "learning_curve" not in info:

@@ -9,10 +9,19 @@ the same (I, seed): td3 with the defaults, aco-rrt, aco-rrt-raw and cetsp. Print
 scenario (distances in m, differences in %), then per I the means of the paired differences
 over the scenarios where the variant served every GU. Only the variant's planner parameters
 that differ from fig3.json's td3 are named in the header."""
+import gzip
 import json
 import os
 import statistics as st
 import sys
+
+
+def load_json(path):
+    """A committed document: FILE.json, or FILE.json.gz as the large ones are stored."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        path += ".gz"
+    with (gzip.open if path.endswith(".gz") else open)(path, "rt", encoding="utf-8") as f:
+        return json.load(f)
 
 here = os.path.dirname(os.path.abspath(__file__))
 BASELINES = ["aco-rrt", "aco-rrt-raw", "cetsp"]
@@ -46,11 +55,11 @@ def row(key, r, base):
 
 
 def main(paths):
-    fig3 = json.load(open(os.path.join(here, "fig3.json")))
+    fig3 = load_json(os.path.join(here, "fig3.json"))
     base = {p: runs(fig3, p) for p in ["td3"] + BASELINES}
     variant, changed = {}, {}
     for path in paths:
-        doc = json.load(open(path))
+        doc = load_json(path)
         variant.update(runs(doc, "td3"))
         changed.update(changed_parameters(doc["config"], fig3["config"]))
     print("variant: " + ", ".join(f"{k} = {v}" for k, v in changed.items()))

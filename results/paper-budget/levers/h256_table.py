@@ -12,12 +12,20 @@ seeds 1..10) and hidden256_s10/td3_64_sK.json (I = 10, 30, seed K = 6..10). Diff
 the seeds where both sides served every GU."""
 import glob, json, os, statistics, sys
 
+
+def load_json(path):
+    """A committed document: FILE.json, or FILE.json.gz as the large ones are stored."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        path += ".gz"
+    with (gzip.open if path.endswith(".gz") else open)(path, "rt", encoding="utf-8") as f:
+        return json.load(f)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def runs(path):
     out = {}
-    for r in json.load(open(os.path.join(HERE, path)))["runs"]:
+    for r in load_json(os.path.join(HERE, path))["runs"]:
         out[(r["planner"], r["gu_count"], r["seed"])] = r
     return out
 

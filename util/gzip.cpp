@@ -1,0 +1,28 @@
+#include "util/gzip.hpp"
+
+#include <memory>
+
+#include <zlib.h>
+
+#include "util/errors.hpp"
+
+namespace uavvlc {
+
+std::string read_file_maybe_gzip(const std::string& path, const std::string& what) {
+  const std::unique_ptr<gzFile_s, int (*)(gzFile)> f(gzopen(path.c_str(), "rb"), &gzclose);
+  if (!f) throw InputError(what + " " + path + ": cannot be read");
+  std::string out;
+  char buf[1 << 16];
+  for (;;) {
+    const int n = gzread(f.get(), buf, sizeof buf);
+    if (n < 0) {
+      int code = 0;
+      throw InputError(what + " " + path + ": cannot be read (damaged gzip data: " + gzerror(f.get(), &code) + ")");
+    }
+    if (n == 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+}  // namespace uavvlc
