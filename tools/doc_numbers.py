@@ -16,10 +16,10 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from docnumbers import learning, stats, tables, verdicts  # noqa: E402
+from docnumbers import learning, order_split, stats, tables, verdicts  # noqa: E402
 
 # The documents that hold generated blocks (the others quote no run's numbers).
-DOCUMENTS = ["README.md", "results/README.md", "docs/paper.md"]
+DOCUMENTS = ["README.md", "results/README.md", "docs/paper.md", "docs/paper-budget.md", "docs/order-split.md"]
 
 GENERATORS = {
     "readme-quickstart": tables.readme_quickstart,
@@ -30,6 +30,9 @@ GENERATORS = {
     "paper-altitude": verdicts.paper_altitude,
     "paper-fig2c": learning.fig2c,
     "paper-verdicts": verdicts.paper_verdicts,
+    "paper-budget-td3-paper": learning.paper_budget_td3_paper,
+    "order-split-fast": order_split.order_split_fast,
+    "order-split-td3": order_split.order_split_td3,
 }
 
 BLOCK = re.compile(r"(<!-- generated: ([a-z0-9-]+) -->\n)(.*?)(<!-- end -->)", re.S)
@@ -47,8 +50,9 @@ def load_data(root):
             raise InputError(f"{rel}: missing (a generated block quotes it)")
         return stats.load(path)
     return {"main": doc("results/main.json"), "altitude": doc("results/altitude.json"),
-            "learning": doc("results/learning.json"), "fig3": doc("results/paper-budget/fig3.json"),
-            "fig2c": doc("results/paper-budget/fig2c.json"),
+            "learning": doc("results/learning.json"), "fig3": doc("results/paper-budget/fig3.json.gz"),
+            "fig2c": doc("results/paper-budget/fig2c.json.gz"),
+            "order_fast": doc("results/order-split/fast.json"), "order_td3": doc("results/order-split/td3.json"),
             "torch": doc("results/td3_torch/td3_torch_e300.json"),
             "torch_cpp": [doc("results/td3_torch/td3_cpp_e300.json"), doc("results/td3_torch/td3_cpp_e300_I20_s10.json")]}
 

@@ -1,6 +1,6 @@
 """Fig. 2(c) numbers: convergence per seed of the three reward designs (I = 10), at 300 episodes
 (results/main.json + learning.json, the planner's own rule as recorded) and at 8000 episodes
-(results/paper-budget/fig2c.json: 90% of the rise of the 50-episode mean, uavvlc.analyze_curve)."""
+(results/paper-budget/fig2c.json.gz: 90% of the rise of the 50-episode mean, uavvlc.analyze_curve)."""
 DESIGNS = ["td3", "td3-plain", "td3-large"]
 
 
@@ -51,7 +51,7 @@ def fig2c(docs):
   {row(s300, "td3-plain")}, td3-large {row(s300, "td3-large")}; greedy roll-outs serving every GU: td3 {served["td3"]}/{len(seeds)},
   td3-plain {served["td3-plain"]}/{len(seeds)}, td3-large {served["td3-large"]}/{len(seeds)}. td3 converges before td3-plain on seeds
   {seeds_text(b3)}; not on {seeds_text(a3)}.
-- 8000 episodes (`results/paper-budget/fig2c.json`, 90% of the rise of the 50-episode mean):
+- 8000 episodes (`results/paper-budget/fig2c.json.gz`, 90% of the rise of the 50-episode mean):
   td3 {row(s8000, "td3")}, td3-plain {row(s8000, "td3-plain")}, td3-large {row(s8000, "td3-large")}; serving every GU:
   td3 {served8["td3"]}/{len(s8000)}, td3-plain {served8["td3-plain"]}/{len(s8000)}, td3-large {served8["td3-large"]}/{len(s8000)}. td3 converges before
   td3-plain on seeds {seeds_text(b8)}; not on {seeds_text(a8)}.
@@ -65,3 +65,27 @@ def fig2c_verdict(docs):
     """One line for the README: the ordering per seed at both budgets."""
     text = fig2c(docs)
     return text.split("\n\n")[-1].replace("\n", " ") + " Per seed: [docs/paper.md](docs/paper.md)."
+
+
+def _block_mean(xs, lo, hi):
+    part = xs[lo:hi]
+    return sum(part) / len(part)
+
+
+def paper_budget_td3_paper(docs):
+    """td3-paper at 8000 episodes (fig2c.json.gz): served counts, peak of the moving average,
+    critic loss over episodes 1-2000 and 6001-8000, final_drop and last-quarter cv."""
+    runs = sorted((r for r in docs["fig2c"]["runs"] if r["planner"] == "td3-paper"), key=lambda r: r["seed"])
+    loss = [(r["seed"], _block_mean(r["info"]["learning_curve"]["critic_loss"], 0, 2000),
+             _block_mean(r["info"]["learning_curve"]["critic_loss"], 6000, 8000)) for r in runs]
+    peaks = [r["info"]["curve"]["peak_ma"] for r in runs]
+    drops = [r["info"]["curve"]["final_drop"] for r in runs]
+    cvs = [r["info"]["curve"]["last_quarter_cv"] for r in runs]
+    late = ", ".join(f"{b:,.3g} (seed {s})" for s, _, b in sorted(loss, key=lambda x: x[2]))
+    return (f"td3-paper (the paper as printed, level reward): no seed serves every GU "
+            f"({', '.join(str(r['served_count']) for r in runs)} of {runs[0]['gu_count']}, seeds "
+            f"{', '.join(str(r['seed']) for r in runs)}); its per-slot reward sums to returns whose moving average peaks at "
+            f"{min(peaks):.0f}-{max(peaks):.0f} per episode, and its mean critic loss grows from "
+            f"{min(a for _, a, _ in loss):.2f}-{max(a for _, a, _ in loss):.2f} over episodes 1-2000 to {late} over "
+            f"episodes 6001-8000 (final_drop {min(drops):.2f}-{max(drops):.2f}, last-quarter cv "
+            f"{min(cvs):.2f}-{max(cvs):.2f}): the critic diverges.")

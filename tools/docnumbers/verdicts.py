@@ -86,7 +86,7 @@ negative means the first planner flies shorter.
   serves every GU in no run. `td3` (our deviations, 300 episodes) serves every GU in {td3_served} of {td3_n}
   runs; against aco-rrt: {per_i(m, "td3", "aco-rrt", gus)}. Against aco-rrt with raw RRT legs
   (`aco-rrt-raw`): {per_i(m, "td3", "aco-rrt-raw", gus)}. At the paper's 8000 episodes
-  (`results/paper-budget/fig3.json`), against aco-rrt: {per_i(f3, "td3", "aco-rrt", [10, 20, 30])}; against
+  (`results/paper-budget/fig3.json.gz`), against aco-rrt: {per_i(f3, "td3", "aco-rrt", [10, 20, 30])}; against
   aco-rrt-raw: {per_i(f3, "td3", "aco-rrt-raw", [10, 20, 30])}. {claim_22(m, f3)}
   ([docs/paper-budget.md](docs/paper-budget.md)). Variants (discount 0.95, the TD3 authors' 256x256
   networks): [docs/td3.md](docs/td3.md).
