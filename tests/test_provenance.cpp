@@ -71,7 +71,7 @@ TEST(Provenance, InEveryBenchDocument) {
   EXPECT_EQ(a["provenance"]["build"]["compiler"], a["config"]["build"]["compiler"]);
 
   write_text(dir / "p.json", R"({"schema": "uavvlc.paths/1", "provenance": {"producer": "my trainer"},
-    "config": {"lower_bound": false}, "paths": [{"planner": "mine", "gu_count": 6, "seed": 1,
+    "config": {"lower_bound": false}, "paths": [{"planner": "mine", "gu_count": 6, "seed": 1, "altitude": "opt",
     "waypoints": [[0, 0], [50, 50]]}]})");
   const auto s = run_bench_all("score --quiet " + (dir / "p.json").string() + " --out " + (dir / "s.json").string());
   ASSERT_EQ(s.code, 0) << s.output;
