@@ -21,11 +21,26 @@ def rise90(run):
     return c["convergence_episode"], c["convergence_steps"]
 
 
+def order_text(before, after):
+    if not after:
+        return "td3 converges before td3-plain on every seed"
+    return f"td3 converges before td3-plain on seed(s) {seeds_text(before)}, after it on seed(s) {seeds_text(after)}"
+
+
 def ordering(per_seed):
     """Seeds on which td3 converges before td3-plain, and those on which it does not."""
     before = [s for s, v in sorted(per_seed.items()) if v["td3"] < v["td3-plain"]]
     after = [s for s, v in sorted(per_seed.items()) if v["td3"] >= v["td3-plain"]]
     return before, after
+
+
+def summary(a3, a8):
+    """The verdict: the paper's ordering on average, and on which seeds it reverses."""
+    if not a3 and not a8:
+        return "The paper's ordering (pheromone reward before the original) holds on every seed at both budgets."
+    parts = [f"seed(s) {seeds_text(a)} at {b} episodes" for a, b in ((a3, 300), (a8, 8000)) if a]
+    return ("The paper's ordering (pheromone reward before the original) holds on average but not on every seed: it "
+            "reverses on " + " and ".join(parts) + ".")
 
 
 def seeds_text(seeds):
@@ -43,22 +58,23 @@ def fig2c(docs):
     b3, a3 = ordering(s300)
     b8, a8 = ordering(s8000)
 
+    def mean(table, p):
+        return sum(table[s][p] for s in table) / len(table)
+
     def row(table, p):
         return ", ".join(str(table[s][p]) for s in sorted(table))
     return f"""Fig. 2(c), I = 10, convergence episode per seed (seeds {seeds_text(seeds)}):
 
 - 300 episodes, the planner's rule (`info.convergence_episode`): td3 {row(s300, "td3")}, td3-plain
   {row(s300, "td3-plain")}, td3-large {row(s300, "td3-large")}; greedy roll-outs serving every GU: td3 {served["td3"]}/{len(seeds)},
-  td3-plain {served["td3-plain"]}/{len(seeds)}, td3-large {served["td3-large"]}/{len(seeds)}. td3 converges before td3-plain on seeds
-  {seeds_text(b3)}; not on {seeds_text(a3)}.
+  td3-plain {served["td3-plain"]}/{len(seeds)}, td3-large {served["td3-large"]}/{len(seeds)}. {order_text(b3, a3)}.
 - 8000 episodes (`results/paper-budget/fig2c.json.gz`, 90% of the rise of the 50-episode mean):
   td3 {row(s8000, "td3")}, td3-plain {row(s8000, "td3-plain")}, td3-large {row(s8000, "td3-large")}; serving every GU:
-  td3 {served8["td3"]}/{len(s8000)}, td3-plain {served8["td3-plain"]}/{len(s8000)}, td3-large {served8["td3-large"]}/{len(s8000)}. td3 converges before
-  td3-plain on seeds {seeds_text(b8)}; not on {seeds_text(a8)}.
+  td3 {served8["td3"]}/{len(s8000)}, td3-plain {served8["td3-plain"]}/{len(s8000)}, td3-large {served8["td3-large"]}/{len(s8000)}. {order_text(b8, a8)}.
 
-With 3 seeds and the ordering {"holding on every seed" if not a3 and not a8 else "reversed on seed(s) " + seeds_text(sorted(set(a3) | set(a8)))},
-the paper's ordering (pheromone before original) is {"seen on every seed" if not a3 and not a8 else "seen on average, not on every seed"};
-the large reward converges early to a policy that does not serve every GU."""
+Mean convergence episode: td3 {mean(s300, "td3"):.0f} vs td3-plain {mean(s300, "td3-plain"):.0f} at 300 episodes, {mean(s8000, "td3"):.0f} vs
+{mean(s8000, "td3-plain"):.0f} at 8000. {summary(a3, a8)} The large reward converges early to a policy that does not serve
+every GU."""
 
 
 def fig2c_verdict(docs):

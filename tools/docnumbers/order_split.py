@@ -25,8 +25,10 @@ def _mean_of(doc, planner, key):
     return statistics.fmean(xs), len(xs)
 
 
-def _pct(x):
-    return f"{100 * x:+.1f}"
+def _pct(x, digits=1):
+    """"+4.4", with no "-0.0" for a value that rounds to zero."""
+    v = round(100 * x, digits)
+    return f"{0.0:.{digits}f}" if v == 0 else f"{v:+.{digits}f}"
 
 
 def order_split_fast(docs):
@@ -55,7 +57,7 @@ def order_split_fast(docs):
             beats.append(f"I = {k[0]}, seed {k[1]}, {route[k]['distance_m']:.2f} m against {ref[k]['distance_m']:.2f} m "
                          f"({100 * r:+.2f}%)")
         table.append(f"| {k[0]} | {k[1]} | {aco[k]['distance_m']:.1f} | {aco[k]['order_optimum_m']:.1f} | "
-                     f"{route[k]['distance_m']:.1f} | {ref[k]['distance_m']:.1f} | {100 * r:+.2f}% |")
+                     f"{route[k]['distance_m']:.1f} | {ref[k]['distance_m']:.1f} | {_pct(r, 2)}% |")
     beat_text = ("aco-route is shorter than cetsp on " + "; ".join(beats) +
                  ": there ACO's order is better than the reference's, which is therefore not optimal."
                  if beats else "aco-route is never shorter than cetsp here.")
@@ -86,13 +88,21 @@ def order_split_td3(docs):
     td3, route = _runs(d, "td3"), _runs(d, "td3-route")
     table = ["| I | seed | td3 flown [m] | its order optimum [m] | td3-route flown [m] | cetsp flown [m] | td3-route / cetsp - 1 |",
              "|---|---|---|---|---|---|---|"]
+    ratios = {}
     for k in sorted(td3):
         oo = td3[k].get("order_optimum_m")
-        table.append(f"| {k[0]} | {k[1]} | {td3[k]['distance_m']:.1f} | {'-' if oo is None else f'{oo:.1f}'} | "
-                     f"{route[k]['distance_m']:.1f} | {ref[k]['distance_m']:.1f} | "
-                     f"{100 * (route[k]['distance_m'] / ref[k]['distance_m'] - 1):+.2f}% |")
+        flown = f"{td3[k]['distance_m']:.1f}" + ("" if td3[k]["served_all"] else
+                                                 f" ({td3[k]['served_count']} of {k[0]} served)")
+        ratios[k] = route[k]["distance_m"] / ref[k]["distance_m"] - 1
+        table.append(f"| {k[0]} | {k[1]} | {flown} | {'-' if oo is None else f'{oo:.1f}'} | "
+                     f"{route[k]['distance_m']:.1f} | {ref[k]['distance_m']:.1f} | {_pct(ratios[k], 2)}% |")
+    by_i = {g: [ratios[k] for k in ratios if k[0] == g] for g in gus}
+    close = ", ".join(f"{_pct(min(v), 1)}% to {_pct(max(v), 1)}% at I = {g}" for g, v in by_i.items())
+    beats = [k for k, r in ratios.items() if r < -1e-9]
     return f"""In this document cetsp is absent, so the best known is td3-route's flight and the split reads:
 td3 {split("td3")} (mean routing_excess {100 * m:.2f}% over the {n} runs with a split), td3-route
 {split("td3-route")}. Against cetsp of the sweep above (same scenarios):
 
-{chr(10).join(table)}"""
+{chr(10).join(table)}
+
+td3-route against cetsp: {close}; td3-route is {"never shorter than cetsp here" if not beats else "shorter than cetsp on " + str(len(beats)) + " scenario(s)"}."""

@@ -88,7 +88,7 @@ negative means the first planner flies shorter.
   (`aco-rrt-raw`): {per_i(m, "td3", "aco-rrt-raw", gus)}. At the paper's 8000 episodes
   (`results/paper-budget/fig3.json.gz`), against aco-rrt: {per_i(f3, "td3", "aco-rrt", [10, 20, 30])}; against
   aco-rrt-raw: {per_i(f3, "td3", "aco-rrt-raw", [10, 20, 30])}. {claim_22(m, f3)}
-  ([docs/paper-budget.md](docs/paper-budget.md)). Variants (discount 0.95, the TD3 authors' 256x256
+  Details: [docs/paper-budget.md](docs/paper-budget.md). Variants (discount 0.95, the TD3 authors' 256x256
   networks): [docs/td3.md](docs/td3.md).
 - A PyTorch TD3 of the TD3 authors' design (`tools/td3_torch.py`) on the same simulator, 300
   episodes, I = 10, 20, 30, {cells} trainings: both serve every GU in {served_cpp} and {served_torch} of {cells}; PyTorch's
