@@ -16,10 +16,11 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from docnumbers import learning, order_split, stats, tables, verdicts  # noqa: E402
+from docnumbers import learning, order_split, stats, tables, torch_peer, verdicts  # noqa: E402
 
 # The documents that hold generated blocks (the others quote no run's numbers).
-DOCUMENTS = ["README.md", "results/README.md", "docs/paper.md", "docs/paper-budget.md", "docs/order-split.md"]
+DOCUMENTS = ["README.md", "results/README.md", "docs/paper.md", "docs/paper-budget.md", "docs/order-split.md",
+             "results/td3_torch/README.md"]
 
 GENERATORS = {
     "readme-quickstart": tables.readme_quickstart,
@@ -33,6 +34,9 @@ GENERATORS = {
     "paper-budget-td3-paper": learning.paper_budget_td3_paper,
     "order-split-fast": order_split.order_split_fast,
     "order-split-td3": order_split.order_split_td3,
+    "torch-cells": torch_peer.torch_cells,
+    "torch-paired": torch_peer.torch_paired,
+    "torch-e100": torch_peer.torch_e100,
 }
 
 BLOCK = re.compile(r"(<!-- generated: ([a-z0-9-]+) -->\n)(.*?)(<!-- end -->)", re.S)
@@ -54,6 +58,8 @@ def load_data(root):
             "fig2c": doc("results/paper-budget/fig2c.json.gz"),
             "order_fast": doc("results/order-split/fast.json"), "order_td3": doc("results/order-split/td3.json"),
             "torch": doc("results/td3_torch/td3_torch_e300.json"),
+            "torch_cpp_e100": doc("results/td3_torch/td3_cpp_e100_I10.json"),
+            "torch_e100": doc("results/td3_torch/td3_torch_e100_I10.json"),
             "torch_cpp": [doc("results/td3_torch/td3_cpp_e300.json"), doc("results/td3_torch/td3_cpp_e300_I20_s10.json")]}
 
 

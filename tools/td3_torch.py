@@ -41,6 +41,9 @@ from torch import nn
 import uavvlc
 from uavvlc.gym import UavVlcEnv
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from docnumbers.stats import Paired  # noqa: E402 (the statistic of docs/statistics.md)
+
 PLANNER = "td3-torch"
 
 
@@ -335,14 +338,11 @@ def sign_test_two_sided(k, n):
     return min(1.0, 2.0 * tail)
 
 
-def bootstrap_ci(diffs, reps=10000, seed=20261214):
-    """Percentile bootstrap 95% interval of the mean of paired differences."""
-    d = np.asarray(diffs, float)
-    if len(d) < 2:
-        return None
-    rng = np.random.default_rng(seed)
-    means = d[rng.integers(0, len(d), (reps, len(d)))].mean(axis=1)
-    return [float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))]
+def t_interval(xs):
+    """The suite's one comparison statistic (docs/statistics.md): the mean of the paired
+    differences with its Student-t 95% interval; None without two pairs."""
+    p = Paired(xs)
+    return [p.lo, p.hi] if p.n >= 2 else None
 
 
 def convergence_of(run):
@@ -367,8 +367,8 @@ def compare_group(runs_a, runs_b):
     rel = [runs_b[k]["distance_m"] / runs_a[k]["distance_m"] - 1.0 for k in both]
     shorter = sum(d < 0 for d in diffs)
     out = {"cells": len(keys), "both_served_all": len(both), "distance_diff_mean_m": float(np.mean(diffs)) if diffs else None,
-           "distance_diff_ci95_m": bootstrap_ci(diffs),
-           "distance_rel_diff_mean": float(np.mean(rel)) if rel else None, "distance_rel_diff_ci95": bootstrap_ci(rel),
+           "distance_diff_ci95_m": t_interval(diffs),
+           "distance_rel_diff_mean": float(np.mean(rel)) if rel else None, "distance_rel_diff_ci95": t_interval(rel),
            "torch_shorter": shorter, "torch_longer": sum(d > 0 for d in diffs),
            "sign_test_p": sign_test_two_sided(shorter, sum(d != 0 for d in diffs))}
     sa, sb = sum(runs_a[k]["served_all"] for k in keys), sum(runs_b[k]["served_all"] for k in keys)
@@ -421,7 +421,7 @@ def compare(argv):
     result = {"provenance": provenance(["compare"] + list(argv)), "by_gu_count": {}, "all": compare_group(a, b),
               "sources": argv[:2], "sources_provenance": sources_provenance(argv[0].split(",") + [argv[1]]),
               "difference": "td3-torch minus td3, over cells where both served every GU",
-              "ci": "percentile bootstrap, 10000 resamples of the paired differences (rel: td3-torch / td3 - 1)",
+              "ci": "Student-t 95% interval of the mean paired difference (rel: td3-torch / td3 - 1; docs/statistics.md)",
               "sign_test": "exact two-sided sign test of the paired differences",
               "convergence": "uavvlc.analyze_curve (the td3 planner's rule) on each run's recorded episode returns"}
     for g in sorted({k[0] for k in a}):
