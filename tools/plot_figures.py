@@ -36,6 +36,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from docnumbers import claims  # noqa: E402 (the suite's one comparison statistic)
+
 SCHEMA = "uavvlc.bench/1"
 LEARNING_PLANNERS = ["td3-plain", "td3", "td3-large"]  # Fig. 2(c): original, suitable, large reward
 PLANNER_ORDER = ["scan", "greedy-rrt", "greedy-rrt-raw", "aco-rrt", "aco-rrt-raw", "aco-route", "cetsp", "td3-plain", "td3",
@@ -456,37 +459,6 @@ def table(at_opt):
     return rows
 
 
-def claims(at_opt):
-    """The paper's Fig. 3 claims, in measured numbers, for the planners present."""
-    def series(p):
-        return {I: c["mean"] for (q, I), c in at_opt.items() if q == p and c["mean"] is not None}
-    out = []
-    scan = series("scan")
-    if len(scan) >= 2:
-        v = list(scan.values())
-        out.append(f"- SCAN flat in I (paper): spread (max - min) / mean over I = "
-                   f"{100 * (max(v) - min(v)) / (sum(v) / len(v)):.1f}%.")
-    greedy = series("greedy-rrt")
-    if len(greedy) >= 3:
-        xs, ys = zip(*sorted(greedy.items()))
-        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-        sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
-        sxx, syy = sum((x - mx) ** 2 for x in xs), sum((y - my) ** 2 for y in ys)
-        r2 = sxy * sxy / (sxx * syy) if syy > 0 else 1.0
-        out.append(f"- GREEDY-RRT about linear in I (paper): slope {sxy / sxx:.1f} m per GU, R² = {r2:.3f}.")
-    td3 = series("td3")
-    # The paper does not say whether its RRT legs are smoothed: the claim is read against each
-    # baseline present (aco-rrt: smoothed legs, aco-rrt-raw: raw OMPL RRT legs, cetsp: reference).
-    for base, label in [("aco-rrt", "ACO-RRT"), ("aco-rrt-raw", "ACO-RRT with raw legs"), ("cetsp", "CETSP")]:
-        ref = series(base)
-        common = sorted(set(ref) & set(td3))
-        if common:
-            gains = ", ".join(f"I={I}: {100 * (ref[I] - td3[I]) / ref[I]:+.1f}%" for I in common)
-            out.append(f"- TD3 at least 22.3% shorter than ACO-RRT (paper), against {base}: measured "
-                       f"({label} - TD3) / {label} = {gains}.")
-    return out
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("files", nargs="+", help="bench_all JSON outputs")
@@ -515,13 +487,14 @@ def main(argv=None):
     with open(os.path.join(args.out, "table.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(rows) + "\n")
     inputs = [f"- `{os.path.basename(p)}`: profile {d['config'].get('profile', '?')}, "
-              f"{len(d['runs'])} runs, planners {', '.join(order({r['planner'] for r in d['runs']}))}"
-              for p, d in zip(args.files, docs)]
+              f"{len(d['runs'])} runs, planners {', '.join(order({r['planner'] for r in d['runs']}))}; "
+              f"{claims.provenance_line(p, d)}" for p, d in zip(args.files, docs)]
     report = (["# Benchmark report", "", "Inputs:", ""] + inputs + ["", "## Figures", ""]
               + [f"![{n}]({n}.png)" for n in written]
               + ["", f"## Fig. 3 table: total flight distance at h* = {args.h_opt:.2f} m", "",
                  "Mean ± std over runs that served every GU; gap = (distance - lower bound) / lower bound.", ""]
-              + rows + [""] + lines + ["## Paper claims, measured", ""] + (claims(at_opt) or ["- (no planner present)"])
+              + rows + [""] + lines + ["## Paper claims, measured", ""]
+              + (claims.fig3_claims(runs, args.h_opt) or ["- (no planner present)"])
               + ["", "## Notes (left out, never faked)", ""] + ([f"- {n}" for n in notes] or ["- none"]))
     with open(os.path.join(args.out, "report.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(report) + "\n")
