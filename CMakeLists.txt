@@ -177,7 +177,7 @@ target_link_libraries(bench_all PRIVATE uavvlc_bench CLI11::CLI11)
 add_library(uavvlc_pendulum STATIC tools/pendulum/pendulum.cpp)
 target_link_libraries(uavvlc_pendulum PUBLIC uavvlc_planners)
 add_executable(td3_pendulum tools/td3_pendulum.cpp)
-target_link_libraries(td3_pendulum PRIVATE uavvlc_pendulum CLI11::CLI11)
+target_link_libraries(td3_pendulum PRIVATE uavvlc_pendulum uavvlc_bench CLI11::CLI11)  # bench: provenance
 
 file(GLOB UAVVLC_MICRO_SRC CONFIGURE_DEPENDS bench/micro/*.cpp)
 add_executable(micro_bench ${UAVVLC_MICRO_SRC})
@@ -189,8 +189,9 @@ add_executable(unit_tests ${UAVVLC_TEST_SRC})
 target_link_libraries(unit_tests PRIVATE uavvlc_bench uavvlc_pendulum GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   UAVVLC_BENCH_ALL="$<TARGET_FILE:bench_all>"
+  UAVVLC_TD3_PENDULUM="$<TARGET_FILE:td3_pendulum>"
   UAVVLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(unit_tests bench_all)
+add_dependencies(unit_tests bench_all td3_pendulum)
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # TD3 updates under Eigen's allocation switch: the engine's sources compiled again with

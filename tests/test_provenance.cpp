@@ -1,5 +1,6 @@
 // Provenance (bench/lib/platform.hpp): every document bench_all writes says which commit and
 // build made it, and `merge` refuses shards of different builds unless told otherwise.
+#include <cstdio>
 #include <regex>
 
 #include <gmock/gmock.h>
@@ -123,4 +124,20 @@ TEST(Provenance, MergeRefusesMixedBuildsUnlessAllowed) {
   write_text(dir / "s2.json", s2.dump());
   EXPECT_EQ(run_bench_all("merge --quiet " + (dir / "m2.json").string() + ins).code, 2);
   fs::remove_all(dir);
+}
+
+TEST(Provenance, TheLearningCurveTableStartsWithIt) {
+  FILE* p = popen((std::string(UAVVLC_TD3_PENDULUM) +
+                   " --seeds 1 --steps 200 --start-steps 100 --hidden 8,8 --eval-every 100 2>/dev/null").c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string first;
+  for (int c = std::fgetc(p); c != EOF && c != '\n'; c = std::fgetc(p)) first.push_back(static_cast<char>(c));
+  while (std::fgetc(p) != EOF) {
+  }
+  ASSERT_EQ(pclose(p), 0);
+  const std::string tag = "# provenance ";
+  ASSERT_EQ(first.rfind(tag, 0), 0u) << first;
+  const json prov = json::parse(first.substr(tag.size()));
+  expect_provenance(prov, "td3_pendulum");
+  EXPECT_EQ(prov.at("run").at("steps"), 200);
 }

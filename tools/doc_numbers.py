@@ -28,6 +28,7 @@ GENERATORS = {
     "readme-verdicts": verdicts.readme_verdicts,
     "results-gaps": tables.results_gaps,
     "results-served": tables.served_counts,
+    "readme-report-time": tables.report_time,
     "paper-altitude": verdicts.paper_altitude,
     "paper-fig2c": learning.fig2c,
     "paper-verdicts": verdicts.paper_verdicts,
@@ -53,7 +54,7 @@ def load_data(root):
         if not os.path.exists(path) and not os.path.exists(path + ".gz"):
             raise InputError(f"{rel}: missing (a generated block quotes it)")
         return stats.load(path)
-    return {"main": doc("results/main.json"), "altitude": doc("results/altitude.json"),
+    return {"root": root, "main": doc("results/main.json"), "altitude": doc("results/altitude.json"),
             "learning": doc("results/learning.json"), "fig3": doc("results/paper-budget/fig3.json.gz"),
             "fig2c": doc("results/paper-budget/fig2c.json.gz"),
             "order_fast": doc("results/order-split/fast.json"), "order_td3": doc("results/order-split/td3.json"),

@@ -1,6 +1,6 @@
 // td3_pendulum: the TD3 engine on Gymnasium's Pendulum-v1 with the TD3 authors' protocol
 // (tools/pendulum/pendulum.hpp); prints the whole evaluation curve of each seed as a
-// table (step, mean greedy return per seed, mean over seeds). The reference: TD3 reaches about
+// table (step, mean greedy return per seed, mean over seeds), after a "# provenance {...}" line. The reference: TD3 reaches about
 // -150 to -200 after 20 to 30 thousand steps.
 //   td3_pendulum [--seeds N] [--first-seed S] [--steps T] [--hidden 256,256] [--start-steps S]
 //                [--eval-every K]
@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/lib/platform.hpp"
 #include "tools/pendulum/pendulum.hpp"
 
 using namespace uavvlc::td3;
@@ -65,6 +66,11 @@ int run(int argc, char** argv) {
     curves.push_back(train_pendulum(p, static_cast<std::uint64_t>(s), [s](const PendulumEval& e) {
       std::fprintf(stderr, "seed %d step %lld return %.1f\n", s, e.step, e.mean_return);
     }));
+  // The table's first line says which build made it (docs/json-schema.md#provenance).
+  nlohmann::json prov = uavvlc::provenance_json("td3_pendulum");
+  prov["run"] = {{"seeds", seeds}, {"first_seed", first_seed}, {"steps", p.total_steps}, {"start_steps", p.start_steps},
+                 {"eval_every", p.eval_every}, {"expl_noise", p.expl_noise}, {"hidden", p.hidden}};
+  std::printf("# provenance %s\n", prov.dump().c_str());
   std::printf("%8s", "step");
   for (int s = first_seed; s < first_seed + seeds; ++s) std::printf("  seed%-4d", s);
   std::printf("  %9s\n", "mean");

@@ -82,3 +82,13 @@ def served_counts(docs):
         runs = [r for r in doc["runs"] if r["planner"] == p]
         parts.append(f"{p} {sum(r['served_all'] for r in runs)}/{len(runs)}")
     return "Runs that served every GU: " + ", ".join(parts) + "."
+
+
+def report_time(docs):
+    """The wall time of `make_report.sh quick results`, from the committed results/COMMAND.md."""
+    import re
+    with open(docs["root"] + "/results/COMMAND.md", encoding="utf-8") as f:
+        secs = [int(s) for s in re.findall(r"\((\d+) s\)", f.read())]
+    return (f"The paper's figures, all at once: `bash tools/make_report.sh quick results` ({sum(secs) / 60:.0f} minutes "
+            f"of bench_all on 2 cores with `--threads 2`: {' + '.join(f'{s} s' for s in secs)}, `results/COMMAND.md`; "
+            "[docs/figures.md](docs/figures.md)).")
