@@ -10,7 +10,12 @@ Reads (paths relative to this file): hidden256.json (seeds 1..3), hidden256_s10/
 ../../td3_torch/td3_cpp_e300.json (I = 10, 30, seeds 1..5), td3_cpp_e300_I20_s10.json (I = 20,
 seeds 1..10) and hidden256_s10/td3_64_sK.json (I = 10, 30, seed K = 6..10). Differences are means over seeds of the per-seed relative difference, over
 the seeds where both sides served every GU."""
-import glob, json, os, statistics, sys
+import glob
+import gzip
+import json
+import os
+import statistics
+import sys
 
 
 def load_json(path):
@@ -37,7 +42,7 @@ def main():
     for k, r in runs("../../main.json").items():
         if k[0] in ("aco-rrt", "aco-rrt-raw", "cetsp"):
             base[k] = r
-    for f in sorted(glob.glob(os.path.join(HERE, "hidden256_s10", "s*.json"))):
+    for f in sorted(glob.glob(os.path.join(HERE, "hidden256_s10", "s*.json.gz"))):
         for k, r in runs(f).items():
             if k[0] == "td3":
                 big[k[1:]] = r
@@ -45,7 +50,7 @@ def main():
                 base[k] = r
     small = {}
     for f in ["../../td3_torch/td3_cpp_e300.json", "../../td3_torch/td3_cpp_e300_I20_s10.json"] + sorted(
-            glob.glob(os.path.join(HERE, "hidden256_s10", "td3_64_s*.json"))):
+            glob.glob(os.path.join(HERE, "hidden256_s10", "td3_64_s*.json.gz"))):
         for k, r in runs(f).items():
             if k[0] == "td3":
                 small[k[1:]] = r
