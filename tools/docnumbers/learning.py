@@ -24,7 +24,7 @@ def rise90(run):
 def order_text(before, after):
     if not after:
         return "td3 converges before td3-plain on every seed"
-    return f"td3 converges before td3-plain on seed(s) {seeds_text(before)}, after it on seed(s) {seeds_text(after)}"
+    return f"td3 converges before td3-plain on {seed_word(before)}, after it on {seed_word(after)}"
 
 
 def ordering(per_seed):
@@ -38,13 +38,17 @@ def summary(a3, a8):
     """The verdict: the paper's ordering on average, and on which seeds it reverses."""
     if not a3 and not a8:
         return "The paper's ordering (pheromone reward before the original) holds on every seed at both budgets."
-    parts = [f"seed(s) {seeds_text(a)} at {b} episodes" for a, b in ((a3, 300), (a8, 8000)) if a]
+    parts = [f"{seed_word(a)} at {b} episodes" for a, b in ((a3, 300), (a8, 8000)) if a]
     return ("The paper's ordering (pheromone reward before the original) holds on average but not on every seed: it "
             "reverses on " + " and ".join(parts) + ".")
 
 
 def seeds_text(seeds):
     return ", ".join(str(s) for s in seeds) if seeds else "none"
+
+
+def seed_word(seeds):
+    return ("seed " if len(seeds) == 1 else "seeds ") + seeds_text(seeds)
 
 
 def fig2c(docs):

@@ -72,13 +72,21 @@ def readme_verdicts(docs):
     gus = m["config"]["sweep"]["gu_counts"]
     td3_served = sum(r["served_all"] for r in m["runs"] if r["planner"] == "td3")
     td3_n = sum(1 for r in m["runs"] if r["planner"] == "td3")
+    vs_greedy = [paired(m, "aco-rrt", m, "greedy-rrt", g) for g in gus]
+    aco_avg = sum(p.mean < 0 for p in vs_greedy)
+    aco_sure = sum(p.hi < 0 for p in vs_greedy)
+    vs_scan = [paired(m, "aco-rrt", m, "scan", g) for g in gus]
+    aco_scan = (f"{100 * min(p.mean for p in vs_scan):+.1f}% to {100 * max(p.mean for p in vs_scan):+.1f}%, every "
+                f"interval below 0" if all(p.hi < 0 for p in vs_scan) else "not at every I")
     return f"""Differences are the paired per-seed relative difference, mean with its 95% interval and the
 number n of seeds on which both planners served every GU ([docs/statistics.md](docs/statistics.md));
 negative means the first planner flies shorter.
 
 - **Reproduced:** SCAN is flat in I (cell means {lo:.1f}-{hi:.1f} m, spread {100 * spread:.1f}% of their mean);
-  GREEDY-RRT grows about linearly ({slope:.1f} m per GU, R^2 = {r2:.2f}, over the cell means); ACO-RRT is the
-  best of the paper's baselines (against greedy-rrt: {per_i(m, "aco-rrt", "greedy-rrt", gus)}).
+  GREEDY-RRT grows about linearly ({slope:.1f} m per GU, R^2 = {r2:.2f}, over the cell means).
+- **Partly:** ACO-RRT beats the paper's other baselines: SCAN clearly ({aco_scan}), GREEDY-RRT
+  on average at {aco_avg} of {len(gus)} I but with an interval that excludes 0 at {aco_sure} of them
+  ({per_i(m, "aco-rrt", "greedy-rrt", gus)}).
 - **Fig. 2(c) ordering:** {learning.fig2c_verdict(docs)}
 - **Partly:** distance vs altitude is lowest around h*, but as a plateau from 10 to about 16 m,
   not a sharp minimum (Fig. 2(a), [docs/paper.md](docs/paper.md)).
