@@ -22,6 +22,11 @@ std::string read_file_maybe_gzip(const std::string& path, const std::string& wha
     if (n == 0) break;
     out.append(buf, static_cast<std::size_t>(n));
   }
+  // At the end of a cut-off stream gzread returns what it has and flags Z_BUF_ERROR.
+  int code = Z_OK;
+  const char* message = gzerror(f.get(), &code);
+  if (code != Z_OK)
+    throw InputError(what + " " + path + ": cannot be read (damaged gzip data: " + message + ")");
   return out;
 }
 
