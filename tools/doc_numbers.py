@@ -16,7 +16,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from docnumbers import learning, order_split, stats, tables, torch_peer, verdicts  # noqa: E402
+from docnumbers import budget, learning, order_split, stats, tables, torch_peer, verdicts  # noqa: E402
 
 # The documents that hold generated blocks (the others quote no run's numbers).
 DOCUMENTS = ["README.md", "results/README.md", "docs/paper.md", "docs/paper-budget.md", "docs/order-split.md",
@@ -38,6 +38,8 @@ GENERATORS = {
     "torch-cells": torch_peer.torch_cells,
     "torch-paired": torch_peer.torch_paired,
     "torch-e100": torch_peer.torch_e100,
+    "budget-300": budget.budget_300,
+    "budget-8000": budget.budget_8000,
 }
 
 BLOCK = re.compile(r"(<!-- generated: ([a-z0-9-]+) -->\n)(.*?)(<!-- end -->)", re.S)
