@@ -184,6 +184,12 @@ add_executable(micro_bench ${UAVVLC_MICRO_SRC})
 target_link_libraries(micro_bench PRIVATE uavvlc_bench benchmark::benchmark benchmark::benchmark_main)
 
 enable_testing()
+# ENVIRONMENT GIT_CEILING_DIRECTORIES: the scratch folder lies in the build tree, which may sit
+# inside the source repository; git must not look above it.
+add_test(NAME git_info_without_repository
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/cmake/git_info.cmake -DIN=${CMAKE_SOURCE_DIR}/bench/git_info.hpp.in
+          -DWORK=${CMAKE_BINARY_DIR}/git_info_test -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_SOURCE_DIR}/cmake/test_git_info.cmake)
+set_tests_properties(git_info_without_repository PROPERTIES ENVIRONMENT "GIT_CEILING_DIRECTORIES=${CMAKE_BINARY_DIR}")
 file(GLOB UAVVLC_TEST_SRC CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(unit_tests ${UAVVLC_TEST_SRC})
 target_link_libraries(unit_tests PRIVATE uavvlc_bench uavvlc_pendulum GTest::gtest GTest::gmock GTest::gtest_main)
