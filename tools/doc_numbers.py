@@ -20,6 +20,7 @@ from docnumbers import budget, learning, order_split, stats, tables, torch_peer,
 
 # The documents that hold generated blocks (the others quote no run's numbers).
 DOCUMENTS = ["README.md", "results/README.md", "docs/paper.md", "docs/paper-budget.md", "docs/order-split.md",
+             "docs/td3.md",
              "results/td3_torch/README.md"]
 
 GENERATORS = {
@@ -40,6 +41,8 @@ GENERATORS = {
     "torch-e100": torch_peer.torch_e100,
     "budget-300": budget.budget_300,
     "budget-8000": budget.budget_8000,
+    "td3-levers": budget.levers_300,
+    "td3-h256": budget.h256_10_seeds,
 }
 
 BLOCK = re.compile(r"(<!-- generated: ([a-z0-9-]+) -->\n)(.*?)(<!-- end -->)", re.S)
@@ -61,6 +64,10 @@ def load_data(root):
             "fig2c": doc("results/paper-budget/fig2c.json.gz"),
             "order_fast": doc("results/order-split/fast.json"), "order_td3": doc("results/order-split/td3.json"),
             "torch": doc("results/td3_torch/td3_torch_e300.json"),
+            "levers": {n: doc(f"results/paper-budget/levers/{n}.json.gz") for _, n in budget.LEVERS},
+            "h256": {"hidden256": doc("results/paper-budget/levers/hidden256.json.gz"),
+                     "s": [doc(f"results/paper-budget/levers/hidden256_s10/s{k}.json.gz") for k in range(4, 11)],
+                     "td3_64": [doc(f"results/paper-budget/levers/hidden256_s10/td3_64_s{k}.json.gz") for k in range(6, 11)]},
             "torch_cpp_e100": doc("results/td3_torch/td3_cpp_e100_I10.json"),
             "torch_e100": doc("results/td3_torch/td3_torch_e100_I10.json"),
             "torch_cpp": [doc("results/td3_torch/td3_cpp_e300.json"), doc("results/td3_torch/td3_cpp_e300_I20_s10.json")]}
