@@ -42,6 +42,7 @@ GENERATORS = {
     "budget-300": budget.budget_300,
     "budget-8000": budget.budget_8000,
     "td3-levers": budget.levers_300,
+    "budget-ordering": learning.budget_ordering,
     "td3-h256": budget.h256_10_seeds,
 }
 

@@ -109,3 +109,25 @@ def paper_budget_td3_paper(docs):
             f"{min(a for _, a, _ in loss):.2f}-{max(a for _, a, _ in loss):.2f} over episodes 1-2000 to {late} over "
             f"episodes 6001-8000 (final_drop {min(drops):.2f}-{max(drops):.2f}, last-quarter cv "
             f"{min(cvs):.2f}-{max(cvs):.2f}): the critic diverges.")
+
+
+def budget_ordering(docs):
+    """paper-budget.md section 5: td3 against td3-plain at 8000 episodes, per seed."""
+    long = curve_runs([docs["fig2c"]])
+    seeds = sorted({s for _, s in long})
+    rise = {(p, s): rise90(long[(p, s)]) for p in ("td3", "td3-plain") for s in seeds}
+    ep = {p: [rise[(p, s)][0] for s in seeds] for p in ("td3", "td3-plain")}
+    slots = {p: sum(rise[(p, s)][1] for s in seeds) / len(seeds) for p in ("td3", "td3-plain")}
+    dist = {p: " / ".join(f"{long[(p, s)]['distance_m']:.1f}" for s in seeds) for p in ("td3", "td3-plain")}
+    served = {p: sum(long[(p, s)]["served_all"] for s in seeds) for p in ("td3", "td3-plain")}
+    after = [s for s, a, b in zip(seeds, ep["td3"], ep["td3-plain"]) if a >= b]
+    shorter = sum(long[("td3", s)]["distance_m"] < long[("td3-plain", s)]["distance_m"] for s in seeds)
+    m3, mp = sum(ep["td3"]) / len(seeds), sum(ep["td3-plain"]) / len(seeds)
+    head = "on average, not on every seed" if after else "on every seed"
+    return (f"- **Ordering: {head}.** The suitable pheromone reward (td3) makes 90% of its "
+            f"rise in {m3:.0f} episodes on average (seeds {', '.join(map(str, seeds))}: {', '.join(map(str, ep['td3']))}), "
+            f"the original reward (td3-plain) in {mp:.0f} ({', '.join(map(str, ep['td3-plain']))}): {mp / m3:.1f}x fewer "
+            f"episodes on average and {slots['td3-plain'] / slots['td3']:.1f}x fewer slots ({slots['td3']:,.0f} vs "
+            f"{slots['td3-plain']:,.0f}); on {seed_word(after) if after else 'no seed'} td3 is the later one. "
+            f"Both serve every GU in {served['td3']} and {served['td3-plain']} of {len(seeds)} seeds; td3's paths are the "
+            f"shorter on {shorter} of {len(seeds)} ({dist['td3']} vs {dist['td3-plain']} m).")
