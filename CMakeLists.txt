@@ -57,6 +57,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # reading the committed FILE.json.gz documents (util/gzip.hpp)
 # libxsmm (Debian's libxsmm-dev): JIT-compiled small products for the TD3 networks, used
 # only where they give the bits of planners/td3/gemm.hpp's kernels (gemm.hpp says how).
 # Optional: without it the kernels alone run, with the same results. Off in the sanitizer
@@ -106,7 +107,25 @@ if(UAVVLC_SANITIZE)
 else()
   set(UAVVLC_SANITIZE_BOOL false)
 endif()
+if(XSMM_FOUND)
+  set(UAVVLC_XSMM_VERSION "${XSMM_VERSION}")
+else()
+  set(UAVVLC_XSMM_VERSION "")
+endif()
+# Every flag the compiler sees from this file (add_compile_options), e.g. -march=native:
+# CMAKE_CXX_FLAGS alone does not hold them.
+get_directory_property(_uavvlc_options COMPILE_OPTIONS)
+list(JOIN _uavvlc_options " " UAVVLC_COMPILE_OPTIONS)
 configure_file(bench/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
+# The git commit and dirty flag, looked up at every build (not only at configure time), so a
+# binary never claims an older commit than the one it was compiled from.
+find_package(Git QUIET)
+add_custom_target(uavvlc_git_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE}
+          -DIN=${CMAKE_SOURCE_DIR}/bench/git_info.hpp.in -DOUT=${CMAKE_BINARY_DIR}/generated/git_info.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_info.hpp
+  COMMENT "git commit of the source tree (provenance)" VERBATIM)
 
 # The layers, lowest first (docs/architecture.md); a layer includes only those below it,
 # which tools/check_layers.py checks over every source file (the `layers` test).
@@ -114,7 +133,7 @@ configure_file(bench/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.
 file(GLOB UAVVLC_UTIL_SRC CONFIGURE_DEPENDS util/*.cpp)
 add_library(uavvlc_util STATIC ${UAVVLC_UTIL_SRC})
 target_include_directories(uavvlc_util PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(uavvlc_util PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(uavvlc_util PUBLIC nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # geom/: plane geometry, visiting orders and tours through disks. Knows nothing of the VLC model.
 file(GLOB UAVVLC_GEOM_SRC CONFIGURE_DEPENDS geom/*.cpp)
@@ -148,6 +167,7 @@ file(GLOB UAVVLC_BENCH_SRC CONFIGURE_DEPENDS bench/lib/*.cpp)
 add_library(uavvlc_bench STATIC ${UAVVLC_BENCH_SRC})
 target_include_directories(uavvlc_bench PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(uavvlc_bench PUBLIC uavvlc_planners uavvlc_judge)
+add_dependencies(uavvlc_bench uavvlc_git_info)
 
 add_executable(bench_all bench/bench_all.cpp)
 target_link_libraries(bench_all PRIVATE uavvlc_bench CLI11::CLI11)
@@ -157,20 +177,27 @@ target_link_libraries(bench_all PRIVATE uavvlc_bench CLI11::CLI11)
 add_library(uavvlc_pendulum STATIC tools/pendulum/pendulum.cpp)
 target_link_libraries(uavvlc_pendulum PUBLIC uavvlc_planners)
 add_executable(td3_pendulum tools/td3_pendulum.cpp)
-target_link_libraries(td3_pendulum PRIVATE uavvlc_pendulum CLI11::CLI11)
+target_link_libraries(td3_pendulum PRIVATE uavvlc_pendulum uavvlc_bench CLI11::CLI11)  # bench: provenance
 
 file(GLOB UAVVLC_MICRO_SRC CONFIGURE_DEPENDS bench/micro/*.cpp)
 add_executable(micro_bench ${UAVVLC_MICRO_SRC})
 target_link_libraries(micro_bench PRIVATE uavvlc_bench benchmark::benchmark benchmark::benchmark_main)
 
 enable_testing()
+# ENVIRONMENT GIT_CEILING_DIRECTORIES: the scratch folder lies in the build tree, which may sit
+# inside the source repository; git must not look above it.
+add_test(NAME git_info_without_repository
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/cmake/git_info.cmake -DIN=${CMAKE_SOURCE_DIR}/bench/git_info.hpp.in
+          -DWORK=${CMAKE_BINARY_DIR}/git_info_test -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_SOURCE_DIR}/cmake/test_git_info.cmake)
+set_tests_properties(git_info_without_repository PROPERTIES ENVIRONMENT "GIT_CEILING_DIRECTORIES=${CMAKE_BINARY_DIR}")
 file(GLOB UAVVLC_TEST_SRC CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(unit_tests ${UAVVLC_TEST_SRC})
 target_link_libraries(unit_tests PRIVATE uavvlc_bench uavvlc_pendulum GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   UAVVLC_BENCH_ALL="$<TARGET_FILE:bench_all>"
+  UAVVLC_TD3_PENDULUM="$<TARGET_FILE:td3_pendulum>"
   UAVVLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(unit_tests bench_all)
+add_dependencies(unit_tests bench_all td3_pendulum)
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # TD3 updates under Eigen's allocation switch: the engine's sources compiled again with
@@ -249,11 +276,16 @@ if(Python3_FOUND AND pybind11_FOUND)
   # The C++ side of the binding's bit-identity test (tests/python/test_env_binding.py).
   add_executable(pheromone_trace tests/python/pheromone_trace.cpp)
   target_link_libraries(pheromone_trace PRIVATE uavvlc_planners)
-  add_dependencies(uavvlc_core bench_all pheromone_trace)
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;UAVVLC_BENCH_ALL=$<TARGET_FILE:bench_all>;UAVVLC_PHEROMONE_TRACE=$<TARGET_FILE:pheromone_trace>;UAVVLC_BUILD_DIR=${CMAKE_BINARY_DIR};UAVVLC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  # The documents against their data (tools/doc_numbers.py, docs/statistics.md): fails when a
+  # number README.md or docs/ quote differs from the committed JSON it is generated from.
+  add_test(NAME doc_numbers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/doc_numbers.py --check)
+  set_tests_properties(doc_numbers PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  add_dependencies(uavvlc_core bench_all pheromone_trace)
 else()
   message(STATUS "uavvlc Python module not built (needs pybind11-dev and python3-dev; never in sanitized builds)")
 endif()

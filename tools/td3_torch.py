@@ -20,9 +20,11 @@ Exit codes: 0 done, 2 bad input, 130 interrupted.
 """
 import argparse
 import copy
+import gzip
 import json
 import math
 import os
+import re
 import sys
 import time
 
@@ -39,7 +41,36 @@ from torch import nn
 import uavvlc
 from uavvlc.gym import UavVlcEnv
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from docnumbers.stats import Paired  # noqa: E402 (the statistic of docs/statistics.md)
+
 PLANNER = "td3-torch"
+
+
+def blas_kernel():
+    """The BLAS torch runs on and the variables that pick its kernel: Debian's OpenBLAS chooses
+    its kernel per CPU unless OPENBLAS_CORETYPE forces one, which changes the speed."""
+    show = torch.__config__.show()
+    info = re.search(r"BLAS_INFO=([^,\s]+)", show)
+    cap = re.search(r"CPU capability usage: (\S+)", show)
+    try:  # the BLAS shared objects actually loaded (the alternatives link decides which)
+        with open("/proc/self/maps") as f:
+            libs = sorted({ln.split()[-1] for ln in f if "blas" in ln.lower() and ln.split()[-1].startswith("/")})
+    except OSError:
+        libs = []
+    env = {k: os.environ[k] for k in sorted(os.environ) if k.startswith(("OPENBLAS_", "GOTO", "MKL_", "OMP_"))}
+    return {"blas": info.group(1) if info else "unknown", "blas_libraries": [os.path.realpath(x) for x in libs],
+            "cpu_capability": cap.group(1) if cap else "unknown", "environment": env}
+
+
+def provenance(argv, params=None):
+    """uavvlc's provenance (commit and build of the bound C++ code) and this trainer's: Python,
+    NumPy and PyTorch versions, torch threads, BLAS kernel, the command and resolved parameters."""
+    p = uavvlc.provenance("tools/td3_torch.py")
+    p["python"] = {"python": sys.version.split()[0], "numpy": np.__version__, "torch": torch.__version__,
+                   "torch_threads": torch.get_num_threads(), **blas_kernel()}
+    p["run"] = {"argv": list(argv), "td3_params": params}
+    return p
 
 
 class Actor(nn.Module):
@@ -307,14 +338,11 @@ def sign_test_two_sided(k, n):
     return min(1.0, 2.0 * tail)
 
 
-def bootstrap_ci(diffs, reps=10000, seed=20261214):
-    """Percentile bootstrap 95% interval of the mean of paired differences."""
-    d = np.asarray(diffs, float)
-    if len(d) < 2:
-        return None
-    rng = np.random.default_rng(seed)
-    means = d[rng.integers(0, len(d), (reps, len(d)))].mean(axis=1)
-    return [float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))]
+def t_interval(xs):
+    """The suite's one comparison statistic (docs/statistics.md): the mean of the paired
+    differences with its Student-t 95% interval; None without two pairs."""
+    p = Paired(xs)
+    return [p.lo, p.hi] if p.n >= 2 else None
 
 
 def convergence_of(run):
@@ -339,8 +367,8 @@ def compare_group(runs_a, runs_b):
     rel = [runs_b[k]["distance_m"] / runs_a[k]["distance_m"] - 1.0 for k in both]
     shorter = sum(d < 0 for d in diffs)
     out = {"cells": len(keys), "both_served_all": len(both), "distance_diff_mean_m": float(np.mean(diffs)) if diffs else None,
-           "distance_diff_ci95_m": bootstrap_ci(diffs),
-           "distance_rel_diff_mean": float(np.mean(rel)) if rel else None, "distance_rel_diff_ci95": bootstrap_ci(rel),
+           "distance_diff_ci95_m": t_interval(diffs),
+           "distance_rel_diff_mean": float(np.mean(rel)) if rel else None, "distance_rel_diff_ci95": t_interval(rel),
            "torch_shorter": shorter, "torch_longer": sum(d > 0 for d in diffs),
            "sign_test_p": sign_test_two_sided(shorter, sum(d != 0 for d in diffs))}
     sa, sb = sum(runs_a[k]["served_all"] for k in keys), sum(runs_b[k]["served_all"] for k in keys)
@@ -357,6 +385,21 @@ def compare_group(runs_a, runs_b):
     return out
 
 
+def open_json(path):
+    """A document, plain or gzip-compressed (FILE.json.gz)."""
+    return gzip.open(path, "rt", encoding="utf-8") if path.endswith(".gz") else open(path, encoding="utf-8")
+
+
+def sources_provenance(files):
+    """Each compared document's commit and build (None for one older than provenance)."""
+    out = {}
+    for f in files:
+        with open_json(f) as fh:
+            p = json.load(fh).get("provenance")
+        out[f] = None if p is None else {k: p.get(k) for k in ("commit", "dirty", "build", "paths_provenance")}
+    return out
+
+
 def compare(argv):
     """td3_torch.py compare CPP.json[,CPP2.json...] TORCH.json OUT.json: the side-by-side statistics
     (several C++ documents are joined by (I, seed), a later one's cell replacing an earlier's)."""
@@ -367,7 +410,7 @@ def compare(argv):
     def runs_of(files, planner):
         runs = {}
         for f in files:
-            with open(f) as fh:
+            with open_json(f) as fh:
                 runs.update({(r["gu_count"], r["seed"]): r for r in json.load(fh)["runs"] if r["planner"] == planner})
         return runs
     try:
@@ -375,9 +418,10 @@ def compare(argv):
     except (OSError, ValueError, KeyError) as e:
         print(f"td3_torch compare: error: {e}", file=sys.stderr)
         return 2
-    result = {"by_gu_count": {}, "all": compare_group(a, b), "sources": argv[:2],
+    result = {"provenance": provenance(["compare"] + list(argv)), "by_gu_count": {}, "all": compare_group(a, b),
+              "sources": argv[:2], "sources_provenance": sources_provenance(argv[0].split(",") + [argv[1]]),
               "difference": "td3-torch minus td3, over cells where both served every GU",
-              "ci": "percentile bootstrap, 10000 resamples of the paired differences (rel: td3-torch / td3 - 1)",
+              "ci": "Student-t 95% interval of the mean paired difference (rel: td3-torch / td3 - 1; docs/statistics.md)",
               "sign_test": "exact two-sided sign test of the paired differences",
               "convergence": "uavvlc.analyze_curve (the td3 planner's rule) on each run's recorded episode returns"}
     for g in sorted({k[0] for k in a}):
@@ -419,8 +463,11 @@ def time_updates(argv):
         agent.update(rng)
         n += 1
     rate = n / (time.process_time() - t0)
+    k = blas_kernel()
     print(f"updates_per_s={rate:.1f} ms_per_update={1000.0 / rate:.3f} hidden={a.hidden}x{a.hidden} "
-          f"state_dim={a.state_dim} batch={p['batch']} buffer={a.buffer} torch_threads=1")
+          f"state_dim={a.state_dim} batch={p['batch']} buffer={a.buffer} torch_threads={torch.get_num_threads()} "
+          f"torch={torch.__version__} blas={k['blas']} cpu_capability={k['cpu_capability']} "
+          f"blas_env={json.dumps(k['environment'], separators=(',', ':'))}")
     return 0
 
 
@@ -456,7 +503,7 @@ def main(argv=None):
                     continue
                 entry = train(g, seed, overrides or None, a.max_steps, log)
                 done.append(entry)
-                uavvlc.write_paths(a.out, done)
+                uavvlc.write_paths(a.out, done, provenance=provenance(argv, p))
                 if log:
                     i = entry["info"]
                     log(f"{PLANNER} I={g} seed={seed}: served {i['greedy_served']}/{g}, "

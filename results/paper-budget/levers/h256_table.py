@@ -10,14 +10,27 @@ Reads (paths relative to this file): hidden256.json (seeds 1..3), hidden256_s10/
 ../../td3_torch/td3_cpp_e300.json (I = 10, 30, seeds 1..5), td3_cpp_e300_I20_s10.json (I = 20,
 seeds 1..10) and hidden256_s10/td3_64_sK.json (I = 10, 30, seed K = 6..10). Differences are means over seeds of the per-seed relative difference, over
 the seeds where both sides served every GU."""
-import glob, json, os, statistics, sys
+import glob
+import gzip
+import json
+import os
+import statistics
+import sys
+
+
+def load_json(path):
+    """A committed document: FILE.json, or FILE.json.gz as the large ones are stored."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        path += ".gz"
+    with (gzip.open if path.endswith(".gz") else open)(path, "rt", encoding="utf-8") as f:
+        return json.load(f)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def runs(path):
     out = {}
-    for r in json.load(open(os.path.join(HERE, path)))["runs"]:
+    for r in load_json(os.path.join(HERE, path))["runs"]:
         out[(r["planner"], r["gu_count"], r["seed"])] = r
     return out
 
@@ -29,7 +42,7 @@ def main():
     for k, r in runs("../../main.json").items():
         if k[0] in ("aco-rrt", "aco-rrt-raw", "cetsp"):
             base[k] = r
-    for f in sorted(glob.glob(os.path.join(HERE, "hidden256_s10", "s*.json"))):
+    for f in sorted(glob.glob(os.path.join(HERE, "hidden256_s10", "s*.json.gz"))):
         for k, r in runs(f).items():
             if k[0] == "td3":
                 big[k[1:]] = r
@@ -37,7 +50,7 @@ def main():
                 base[k] = r
     small = {}
     for f in ["../../td3_torch/td3_cpp_e300.json", "../../td3_torch/td3_cpp_e300_I20_s10.json"] + sorted(
-            glob.glob(os.path.join(HERE, "hidden256_s10", "td3_64_s*.json"))):
+            glob.glob(os.path.join(HERE, "hidden256_s10", "td3_64_s*.json.gz"))):
         for k, r in runs(f).items():
             if k[0] == "td3":
                 small[k[1:]] = r
