@@ -12,29 +12,13 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/lib/platform.hpp"
+#include "util/text.hpp"
 #include "tools/pendulum/pendulum.hpp"
 
 using namespace uavvlc::td3;
 
 namespace {
 
-std::vector<int> parse_widths(const std::string& text) {
-  std::vector<int> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    int v = 0;
-    try {
-      v = std::stoi(item, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || v < 1 || v > 4096) return {};
-    out.push_back(v);
-  }
-  return out;
-}
 
 int run(int argc, char** argv) {
   CLI::App app{"td3_pendulum: the TD3 engine on Pendulum-v1 (TD3 authors' protocol), evaluation curve per seed"};
@@ -56,9 +40,10 @@ int run(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  p.hidden = parse_widths(hidden);
-  if (p.hidden.empty() || p.hidden.size() > 8) {
-    std::cerr << "td3_pendulum: error: --hidden \"" << hidden << "\": 1 to 8 comma-separated widths in [1, 4096]\n";
+  try {
+    p.hidden = uavvlc::parse_layer_widths(hidden, "--hidden");
+  } catch (const uavvlc::InputError& e) {
+    std::cerr << "td3_pendulum: error: " << e.what() << "\n";
     return 2;
   }
   std::vector<std::vector<PendulumEval>> curves;

@@ -9,25 +9,16 @@
 #include <vector>
 
 #include "util/errors.hpp"
+#include "util/text.hpp"
 
 namespace uavvlc {
 namespace {
 
+// A finite number spelled in full (util/text.hpp's rule), into v.
 bool parse_double(const std::string& s, double& v) {
-  std::size_t used = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (...) {
-    return false;
-  }
-  return used == s.size() && std::isfinite(v);
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
+  const auto x = parse_finite(s);
+  if (x) v = *x;
+  return x.has_value();
 }
 
 constexpr const char* kFields[] = {"x", "y", "z", "radius", "demand"};
@@ -73,7 +64,7 @@ class Parser {
     if (depot.line) throw InputError(where(l) + "a second depot (first on line " + std::to_string(depot.line) + ")");
     std::string rest = m[1].str();
     std::replace(rest.begin(), rest.end(), ',', ' ');
-    const auto parts = split(rest);
+    const auto parts = split_words(rest);
     if (parts.size() != 3)
       throw InputError(where(l) + "depot must be `//Depot is X, Y, Z`, got " + std::to_string(parts.size()) + " numbers");
     for (int k = 0; k < 3; ++k)
@@ -83,7 +74,7 @@ class Parser {
   }
 
   void row(const std::string& t, int l) {
-    const auto parts = split(t);
+    const auto parts = split_words(t);
     if (parts.size() != 5)
       throw InputError(where(l) + "expected 5 fields `x y z radius demand`, got " + std::to_string(parts.size()));
     Row r;
@@ -104,13 +95,6 @@ class Parser {
     rows.push_back(r);
     if (static_cast<int>(rows.size()) > kMaxGuCount)
       throw InputError(where(l) + "more than " + std::to_string(kMaxGuCount) + " rows");
-  }
-
-  static std::vector<std::string> split(const std::string& t) {
-    std::istringstream ss(t);
-    std::vector<std::string> parts;
-    for (std::string p; ss >> p;) parts.push_back(p);
-    return parts;
   }
 
   std::string name_;

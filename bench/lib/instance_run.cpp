@@ -14,6 +14,7 @@
 #include "bench/lib/platform.hpp"
 #include "bench/lib/cetsp_instance.hpp"
 #include "util/errors.hpp"
+#include "util/text.hpp"
 #include "planners/planner.hpp"
 
 namespace uavvlc {
@@ -46,24 +47,16 @@ BenchConfig with_instance_budget(BenchConfig cfg) {
 std::vector<std::optional<double>> parse_best_known(const std::string& text, std::size_t files) {
   std::vector<std::optional<double>> known(files);
   if (text.empty()) return known;
-  std::vector<std::string> parts;
-  std::stringstream ss(text);
-  for (std::string p; std::getline(ss, p, ',');) parts.push_back(p);
+  const std::vector<std::string> parts = split_list(text, ',');
   if (parts.size() != files)
     throw InputError("--best-known " + text + ": " + std::to_string(parts.size()) + " values for " +
                      std::to_string(files) + " --instance files: give one length per file, in the same order");
   for (std::size_t i = 0; i < files; ++i) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(parts[i], &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != parts[i].size() || !std::isfinite(v) || !(v > 0))
+    const auto v = parse_finite(parts[i]);
+    if (!v || !(*v > 0))
       throw InputError("--best-known: value " + std::to_string(i + 1) + " = \"" + parts[i] +
                        "\" is out of range: must be a finite length > 0");
-    known[i] = v;
+    known[i] = *v;
   }
   return known;
 }

@@ -99,18 +99,6 @@ Td3Options defaults_of(const Variant& v) {
   return o;
 }
 
-std::vector<int> parse_hidden(const std::string& text, const std::string& field) {
-  std::vector<int> out;
-  for (const auto& item : split_list(text, ',')) {
-    const auto v = parse_finite(item);
-    if (!v || *v != std::floor(*v) || *v < 1 || *v > 4096)
-      throw InputError(field + " = \"" + text + "\": must be comma-separated layer widths in [1, 4096], e.g. 64,64");
-    out.push_back(static_cast<int>(*v));
-  }
-  if (out.empty() || out.size() > 8) throw InputError(field + " = \"" + text + "\": 1 to 8 hidden layers");
-  return out;
-}
-
 // Greedy roll-out of `actor` (no noise) until completion or the step cap.
 Rollout greedy_rollout(const Mlp& actor, PheromoneEnv& env) {
   MlpWorkspace ws;
@@ -278,7 +266,7 @@ void Td3Planner::declare_learning() {
 
 Td3Hyper Td3Planner::hyper() const {
   Td3Hyper h;
-  h.actor_hidden = h.critic_hidden = parse_hidden(o_.hidden, "planners." + name() + ".hidden");
+  h.actor_hidden = h.critic_hidden = parse_layer_widths(o_.hidden, "planners." + name() + ".hidden");
   h.batch = o_.batch;
   h.learning_starts = o_.learning_starts;
   h.buffer_capacity = o_.buffer_capacity;
