@@ -278,6 +278,9 @@ void bind_pheromone_env(py::module_& m) {
       .def_property_readonly("served_count", [](const PyPheromoneEnv& e) { return e.env->mission().served_count(); })
       .def_property_readonly("served", [](const PyPheromoneEnv& e) {
         return gu_mask(e.env->mission(), [](const Mission& x, int i) { return x.served(i); });
+      })
+      .def_property_readonly("covered", [](const PyPheromoneEnv& e) {
+        return gu_mask(e.env->mission(), [](const Mission& x, int i) { return x.covered(i); });
       });
 }
 

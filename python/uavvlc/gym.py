@@ -67,6 +67,11 @@ class UavVlcEnv(_Base):
     (planner parameter `step_cap`) is reached first. `random_start` in [0, 1] is the fraction
     of resets that start at a uniform random position (the td3 planner's exploring starts);
     reset(options={"start": (x, y)}) starts at a given position.
+
+    `env.scenario` is the scenario flown (uavvlc.Scenario: area_m, start, gus, service_radius_m,
+    reception_radius_m, d_max_m, K_up, seed). Every `info` holds distance_m, served_count,
+    complete, slots, zeta, position, and per GU (in index order) `served` (served so far) and
+    `covered` (inside its service disk at this slot end), NumPy bool arrays of length I.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
@@ -104,7 +109,7 @@ class UavVlcEnv(_Base):
     def _info(self):
         e = self._env
         return {"distance_m": e.distance_m, "served_count": e.served_count, "complete": e.complete,
-                "slots": e.steps, "zeta": e.zeta, "position": e.position}
+                "slots": e.steps, "zeta": e.zeta, "position": e.position, "served": e.served, "covered": e.covered}
 
     def reset(self, *, seed=None, options=None):
         rng = self._generator(seed)

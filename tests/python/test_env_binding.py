@@ -159,3 +159,22 @@ def test_gymnasium_accepts_the_environment_when_installed():
     env = UavVlcEnv(5, 1)
     assert isinstance(env, gymnasium.Env)
     check_env(env, skip_render_check=True)
+
+
+def test_info_carries_per_gu_served_and_covered_flags_as_the_judge_sees_them():
+    env = UavVlcEnv(6, 2)
+    obs, info = env.reset(seed=1)
+    path = [info["position"]]
+    for _ in range(60):
+        obs, r, term, trunc, info = env.step(nearest_unserved_action(env))
+        path.append(info["position"])
+        assert info["served"].shape == (6,) and info["covered"].shape == (6,)
+        assert int(info["served"].sum()) == info["served_count"]
+        # A separate judge flying the same slot ends agrees GU by GU.
+        m = uavvlc.Mission(env.scenario)
+        for a, b in zip(path, path[1:]):
+            m.move(float(b[0] - a[0]), float(b[1] - a[1]))
+        assert list(m.served) == list(info["served"]) and list(m.covered) == list(info["covered"])
+        if term or trunc:
+            break
+    assert info["served"].all() == info["complete"]
