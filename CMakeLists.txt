@@ -48,6 +48,10 @@ if(UAVVLC_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation everywhere
 endif()
 add_compile_options(-Wall -Wextra)
+option(UAVVLC_WERROR "Treat warnings as errors (CI builds with it)" OFF)
+if(UAVVLC_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -229,6 +233,15 @@ if(UAVVLC_PYTHON)
 else()
   message(WARNING "python3 not found: the plot_figures test is not run (set UAVVLC_PYTHON)")
 endif()
+# GCC 12's AVX-512 intrinsics start from _mm512_undefined_*() and are reported as
+# maybe-uninitialized wherever Eigen's packet code inlines them (GCC bug 105593, fixed in
+# GCC 13): a warning about the compiler's header, not about this code, in every source that
+# instantiates Eigen's products. Off for those sources only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  file(GLOB UAVVLC_EIGEN_SRC CONFIGURE_DEPENDS planners/td3/*.cpp tests/test_td3_*.cpp tests/no_malloc/*.cpp
+       bench/micro/micro_td3.cpp tools/pendulum/*.cpp python/src/module.cpp tests/python/pheromone_trace.cpp)
+  set_source_files_properties(${UAVVLC_EIGEN_SRC} PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 # fuzz/: one libFuzzer binary per fuzz/*.cpp (fuzz/targets.hpp holds the bodies; the
 # corpus in fuzz/corpus/ is also replayed by tests/test_sweep_fuzz_corpus.cpp).
 if(UAVVLC_FUZZ)
@@ -264,6 +277,11 @@ if(Python3_FOUND AND pybind11_FOUND)
   pybind11_add_module(uavvlc_core python/src/module.cpp)
   set_target_properties(uavvlc_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${UAVVLC_PY_DIR})
   target_link_libraries(uavvlc_core PRIVATE uavvlc_bench)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # pybind11 links the module with -flto: let GCC run its link-time jobs in parallel
+    # instead of warning that it runs them one by one.
+    target_link_options(uavvlc_core PRIVATE -flto=auto)
+  endif()
   file(GLOB UAVVLC_PY_SRC CONFIGURE_DEPENDS python/uavvlc/*.py)
   foreach(f ${UAVVLC_PY_SRC})
     get_filename_component(n ${f} NAME)

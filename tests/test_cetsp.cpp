@@ -47,12 +47,6 @@ Flown fly(const std::string& planner, const Scenario& s, std::uint64_t seed = 1,
   return f;
 }
 
-std::vector<Disk> disks_of(const Scenario& s) {
-  std::vector<Disk> d;
-  for (const auto& g : s.gus) d.push_back({g, s.service_radius_m});
-  return d;
-}
-
 }  // namespace
 
 TEST(CetspTouching, TwoNeighbourStepIsTheReflectionPoint) {
@@ -89,7 +83,9 @@ TEST(CetspTouching, DualCertificateMatchesThePrimal) {
       const double lb = fixed_order_lower_bound({50, 50}, d, closed, {});
       EXPECT_LE(lb, t.length * (1 + 1e-12));
       // Disks spread out (few crossings): the certificate is tight.
-      if (t.order.size() == d.size() && t.active == n) EXPECT_GT(lb, t.length * (1 - 1e-4)) << trial;
+      if (t.order.size() == d.size() && t.active == n) {
+        EXPECT_GT(lb, t.length * (1 - 1e-4)) << trial;
+      }
     }
   }
 }

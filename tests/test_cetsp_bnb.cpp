@@ -15,6 +15,13 @@ using namespace uavvlc::geom;
 
 namespace {
 
+OrderBnbOptions bnb_options(long node_budget, double upper) {
+  OrderBnbOptions o;
+  o.node_budget = node_budget;
+  o.upper = upper;
+  return o;
+}
+
 struct Instance {
   Vec2 start;
   std::vector<Disk> disks;
@@ -47,7 +54,7 @@ TEST(CetspOrderBnb, EqualsTheExhaustiveOptimumWhereItCompletes) {
     const Instance in = random_instance(rng, 3 + trial % 4, trial % 2 == 0);
     const auto ex = exhaustive(in);
     ASSERT_TRUE(ex.complete);
-    const auto b = order_bnb(in.start, in.disks, in.closed, {1000000, 0, 0});
+    const auto b = order_bnb(in.start, in.disks, in.closed, bnb_options(1000000, 0));
     ASSERT_TRUE(b.complete) << trial;
     EXPECT_LE(b.lower, ex.upper * (1 + 1e-9)) << trial;  // a bound: never above the optimum
     EXPECT_GE(b.lower, ex.upper * (1 - 1e-6)) << trial;  // and equal to it when complete
@@ -63,7 +70,7 @@ TEST(CetspOrderBnb, StoppedByItsBudgetItStaysBelowTheOptimum) {
     const Instance in = random_instance(rng, 7, trial % 2 == 1);
     const double opt = exhaustive(in).upper;
     for (long nodes : {1L, 5L, 30L}) {
-      const auto b = order_bnb(in.start, in.disks, in.closed, {nodes, 0, 0});
+      const auto b = order_bnb(in.start, in.disks, in.closed, bnb_options(nodes, 0));
       EXPECT_LE(b.lower, opt * (1 + 1e-9)) << trial << " nodes " << nodes;
       EXPECT_GE(b.upper, opt * (1 - 1e-9)) << trial;  // leaves are feasible tours
     }
@@ -75,7 +82,7 @@ TEST(CetspOrderBnb, PruningWithTheOptimumAsUpperBoundKeepsTheBoundValid) {
   for (int trial = 0; trial < 8; ++trial) {
     const Instance in = random_instance(rng, 6, trial % 2 == 0);
     const double opt = exhaustive(in).upper;
-    const auto b = order_bnb(in.start, in.disks, in.closed, {1000000, 0, opt});
+    const auto b = order_bnb(in.start, in.disks, in.closed, bnb_options(1000000, opt));
     EXPECT_TRUE(b.complete);
     EXPECT_LE(b.lower, opt * (1 + 1e-9)) << trial;
     EXPECT_GE(b.lower, opt * (1 - 1e-6)) << trial;
@@ -85,7 +92,7 @@ TEST(CetspOrderBnb, PruningWithTheOptimumAsUpperBoundKeepsTheBoundValid) {
 TEST(CetspOrderBnb, OrderAlongTheBestTourListsEveryDiskOnce) {
   Rng rng(24);
   const Instance in = random_instance(rng, 9, false);
-  const auto b = order_bnb(in.start, in.disks, in.closed, {1000000, 0, 0});
+  const auto b = order_bnb(in.start, in.disks, in.closed, bnb_options(1000000, 0));
   ASSERT_FALSE(b.best.order.empty());
   auto order = order_along(in.start, in.disks, b.best, in.closed);
   ASSERT_EQ(order.size(), in.disks.size());

@@ -34,7 +34,7 @@ TEST(SweepFuzzCorpus, BodiesRejectWithInputErrorOnly) {
                               "{\"planners\": {\"nope\": {}}}", "[]", "{\"env\": {\"d_max_m\": -1}}",
                               "{\"sweep\": {\"altitudes\": [9]}}", "{\"sweep\": {\"gu_counts\": [1e300]}}"})
     EXPECT_NO_THROW(uavvlc::fuzz::config_input(reinterpret_cast<const std::uint8_t*>(s.data()), s.size())) << s;
-  for (const std::string s : {std::string("\0nan", 4), std::string("\0-1:5:0", 7), std::string("\x01", 1),
+  for (const std::string& s : {std::string("\0nan", 4), std::string("\0-1:5:0", 7), std::string("\x01", 1),
                               std::string("\x02" "99999999/1", 11)})
     EXPECT_NO_THROW(uavvlc::fuzz::list_input(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()));
 }

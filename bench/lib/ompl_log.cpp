@@ -221,8 +221,16 @@ std::vector<OmplExperiment> ompl_logs(const nlohmann::json& doc, const std::stri
     const auto planners = planner_order(e, config);
     o << planners.size() << " planners\n";
     for (const auto& p : planners) write_planner(o, p, e.by_planner.at(p), config);
-    std::string file = prefix + ".I" + std::to_string(e.gu_count) + ".h" + altitude_text(e.altitude_m);
-    if (used.count(file)) file += "." + std::to_string(out.size());
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+    std::string file = prefix;
+    file += ".I";
+    file += std::to_string(e.gu_count);
+    file += ".h";
+    file += altitude_text(e.altitude_m);
+    if (used.count(file)) {
+      file += '.';
+      file += std::to_string(out.size());
+    }
     used.insert(file);
     out.push_back({file + ".log", o.str()});
   }

@@ -36,12 +36,12 @@ py::object to_py(const json& j) {
     case json::value_t::object: {
       py::dict d;
       for (const auto& [k, v] : j.items()) d[py::str(k)] = to_py(v);
-      return std::move(d);
+      return d;
     }
     case json::value_t::array: {
       py::list l;
       for (const auto& v : j) l.append(to_py(v));
-      return std::move(l);
+      return l;
     }
     case json::value_t::string: return py::str(j.get<std::string>());
     case json::value_t::boolean: return py::bool_(j.get<bool>());
@@ -85,7 +85,8 @@ py::array_t<double> points_array(const std::vector<Vec2>& pts) {
 Path path_from_array(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 2 || a.shape(1) != 2) throw InputError("path: must be an array of shape (n, 2) (waypoints [x, y] in metres)");
   Path p(static_cast<std::size_t>(a.shape(0)));
-  std::memcpy(p.data(), a.data(), p.size() * sizeof(Vec2));  // Vec2 is two packed doubles
+  const auto v = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < v.shape(0); ++i) p[static_cast<std::size_t>(i)] = {v(i, 0), v(i, 1)};
   return p;
 }
 
