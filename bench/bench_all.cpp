@@ -6,7 +6,9 @@
 //   bench_all [flags]             a sweep (or the cells of one --shard)
 //   bench_all merge OUT IN...     shard documents -> the unsharded document
 //   bench_all score PATHS --out F external paths judged by the same replay (bench/lib/score.hpp)
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/lib/cli_checks.hpp"
 #include "bench/lib/config.hpp"
 #include "bench/lib/merge.hpp"
 #include "bench/lib/ompl_log.hpp"
@@ -25,6 +28,8 @@
 #include "bench/lib/score.hpp"
 #include "bench/lib/sweep.hpp"
 #include "util/errors.hpp"
+#include "util/files.hpp"
+#include "util/output_lock.hpp"
 #include "planners/registry.hpp"
 
 using namespace uavvlc;
@@ -39,6 +44,7 @@ std::optional<int> parse_cli(CLI::App& app, int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
+  refuse_empty_values(app);
   return std::nullopt;
 }
 
@@ -68,6 +74,8 @@ int run_instance_files(const BenchConfig& cfg, const std::vector<std::string>& f
                        const std::string& out, bool quiet) {
   const auto known = parse_best_known(best_known, files.size());
   const auto paths = instance_out_paths(out, files);  // all checked before the first run
+  for (const auto& p : paths)
+    for (const auto& in : files) refuse_same_file(p, "--out", in, "--instance");
   for (std::size_t i = 0; i < files.size(); ++i) {
     std::string table;
     const auto doc = run_instance(cfg, files[i], &table, quiet, known[i]);
@@ -208,6 +216,7 @@ int run_sweep(const BenchConfig& cfg, const SweepFlags& f, const RunnerOptions& 
   if (!f.resume_file.empty()) load_resume(f.resume_file, config, cells, shard, results);
   RunnerOptions ropt = opt;
   ropt.progress_tag = progress_tag_of(config);
+  ropt.resume = !f.resume_file.empty();  // a fresh sweep never continues an earlier run's training
   const bool complete = run_cells(cfg, ch, cells, shard, ropt, results, [&](const Results& snapshot) {
     write_file_atomic(f.out, sweep_document(cfg, ch, alts, cells, shard, snapshot).dump(1) + "\n");
     remove_progress_files(ropt, cells, snapshot);
@@ -242,7 +251,12 @@ int run(int argc, char** argv) {
   const RunnerOptions opt = runner_options(f);
   const ShardSpec shard = f.shard_text.empty() ? ShardSpec{} : parse_shard(f.shard_text);
   check_writable(f.out);
+  refuse_same_file(f.out, "--out", f.config_file, "--config");  // --resume F --out F is how a sweep is finished
   if (!f.ompl_prefix.empty()) check_writable(f.ompl_prefix + ".log", "--ompl-log");
+  if (!f.instances.empty())
+    refuse_options_outside(app, {"--resume", "--shard", "--gu-counts", "--altitudes", "--ompl-log", "--progress-dir"},
+                           "--instance (the instance file fixes the GUs and the altitude; one process, no resume)");
+  const OutputLock lock(f.out, "--out");  // util/output_lock.hpp: one writer per output
   if (!f.instances.empty()) return run_instance_files(cfg, f.instances, f.best_known, f.out, f.quiet);
   if (!f.best_known.empty()) throw InputError("--best-known: only with --instance");
   return run_sweep(cfg, f, opt, shard);
@@ -263,10 +277,16 @@ int run_merge(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no table on stdout");
   if (const auto rc = parse_cli(app, argc, argv)) return *rc;
   check_writable(out);
+  for (const auto& in : inputs) refuse_same_file(out, "merge OUT", in, "IN");
+  const OutputLock lock(out, "merge OUT");
   if (!ompl_prefix.empty()) check_writable(ompl_prefix + ".log", "--ompl-log");
   std::vector<nlohmann::json> docs;
   for (const auto& f : inputs) docs.push_back(read_json_file(f, "merge IN"));
   const auto doc = merge_documents(docs, inputs);
+  if (TerminationCondition::interrupt_flag().load()) {
+    std::cerr << "bench_all merge: interrupted: nothing written to " << out << "\n";
+    return kExitInterrupted;
+  }
   write_file_atomic(out, doc.dump(1) + "\n");
   if (!ompl_prefix.empty()) write_ompl_logs(doc, ompl_prefix);
   if (!quiet) std::cout << paper_table(doc.at("summary"));
@@ -284,10 +304,27 @@ int run_score(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no table on stdout");
   if (const auto rc = parse_cli(app, argc, argv)) return *rc;
   check_writable(out);
+  refuse_same_file(out, "--out", in, "PATHS");
+  const OutputLock lock(out, "--out");
   const auto doc = score_paths(read_paths_file(in), record_paths);
+  if (TerminationCondition::interrupt_flag().load()) {  // a partial score would read as a whole one
+    std::cerr << "bench_all score: interrupted: nothing written to " << out << "\n";
+    return kExitInterrupted;
+  }
   write_file_atomic(out, doc.dump(1) + "\n");
   if (!quiet) std::cout << paper_table(doc.at("summary"));
   return 0;
+}
+
+// The tables and listings on stdout are results too: a write that failed (a full disk or
+// /dev/full behind `>`, a closed pipe) is an error, never exit 0.
+int check_stdout(int rc) {
+  errno = 0;  // set by the failing write inside the flush
+  std::cout.flush();
+  if (std::fflush(stdout) == 0 && std::cout.good() && !std::ferror(stdout)) return rc;
+  const std::string why = errno != 0 ? std::strerror(errno) : "write error";
+  std::cerr << "bench_all: error: stdout: writing the results failed: " << why << "\n";
+  return rc == 0 ? 2 : rc;
 }
 
 }  // namespace
@@ -301,9 +338,11 @@ int main(int argc, char** argv) {
       std::signal(s, SIG_DFL);
     });
   try {
-    if (argc > 1 && std::strcmp(argv[1], "merge") == 0) return run_merge(argc - 1, argv + 1);
-    if (argc > 1 && std::strcmp(argv[1], "score") == 0) return run_score(argc - 1, argv + 1);
-    return run(argc, argv);
+    int rc = 0;
+    if (argc > 1 && std::strcmp(argv[1], "merge") == 0) rc = run_merge(argc - 1, argv + 1);
+    else if (argc > 1 && std::strcmp(argv[1], "score") == 0) rc = run_score(argc - 1, argv + 1);
+    else rc = run(argc, argv);
+    return check_stdout(rc);
   } catch (const InputError& e) {
     std::cerr << "bench_all: error: " << e.what() << "\n";
     return 2;

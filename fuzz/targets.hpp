@@ -28,6 +28,8 @@
 #include "util/errors.hpp"
 #include "planners/td3/checkpoint.hpp"
 #include "planners/td3/td3_agent.hpp"
+#include "planners/td3/training.hpp"
+#include "util/checksum.hpp"
 
 namespace uavvlc::fuzz {
 
@@ -113,6 +115,54 @@ inline void td3_checkpoint_input(const std::uint8_t* data, std::size_t size) {
   } catch (const InputError&) {
   }
   std::remove(path.c_str());
+}
+
+// The fingerprint every progress file of fuzz/corpus/td3_progress was written with.
+inline nlohmann::json progress_fingerprint() { return {{"planner", "fuzz"}, {"seed", 1}}; }
+
+// The training state every progress file of fuzz/corpus/td3_progress was written from.
+inline td3::TrainingState progress_state() {
+  td3::TrainingState st{td3::Td3Agent(3, 1, checkpoint_hyper(), 1), Rng(2)};
+  st.best = {st.agent.actor(), {}, 0, false};
+  return st;
+}
+
+// A TD3 progress file (planners/td3/training.hpp, load_progress): bytes -> PATH beside a valid
+// agent file "agent.ckpt" -> load into a state of the corpus' shape. An odd first byte means:
+// the rest is a JSON document whose checksum is set right before writing, so that the fuzzer
+// also reaches the checks behind the checksum (a random change almost never passes it).
+// Anything but InputError, or a refused file that changed the state, is a finding.
+inline void td3_progress_input(const std::uint8_t* data, std::size_t size) {
+  namespace fs = std::filesystem;
+  static const fs::path dir = fs::temp_directory_path() / ("uavvlc_fuzz_progress_" + std::to_string(::getpid()));
+  static const bool made = [] {
+    fs::create_directories(dir);
+    td3::TrainingState st = progress_state();
+    td3::save_checkpoint(st.agent, (dir / "agent.ckpt").string(), true);
+    return true;
+  }();
+  (void)made;
+  std::string bytes(reinterpret_cast<const char*>(data), size);
+  if (size > 0 && (data[0] & 1)) {
+    nlohmann::json j = nlohmann::json::parse(bytes.substr(1), nullptr, false);
+    if (j.is_object()) {
+      j.erase("checksum");
+      const std::string sum = fnv1a64_hex(j.dump());
+      j["checksum"] = sum;
+      bytes = j.dump();
+    }
+  }
+  const std::string path = (dir / "run.json").string();
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  td3::TrainingState st = progress_state();
+  const nlohmann::json before = st.curve;
+  try {
+    if (!td3::load_progress(st, path, progress_fingerprint())) throw std::logic_error("an existing file was not read");
+    if (st.episode < 0 || st.transitions < 0 || static_cast<int>(st.curve.episode.size()) != st.episode)
+      throw std::logic_error("an inconsistent progress file was accepted");
+  } catch (const InputError&) {
+    if (nlohmann::json(st.curve) != before || st.episode != 0) throw std::logic_error("a refused file was half-loaded");
+  }
 }
 
 // True if some number anywhere in `j` is NaN or infinite (written as null: a silent change).

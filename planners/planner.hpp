@@ -61,6 +61,11 @@ struct ParamSpec {
 struct ProgressFile {
   std::string path;
   double every_s = 0.0;
+  // false: a fresh start; the file is written, never read (an earlier run's file is not this one's).
+  bool resume = true;
+  // What else the file must have been written for (e.g. a hash of the sweep's config): a
+  // planner refuses a file whose context differs.
+  std::string context;
 };
 
 /// What solve returns: the waypoints from the start position, the status, and extras that go

@@ -67,6 +67,7 @@ TEST_P(BenchAllBadInput, ExitsTwoNamingTheFieldAndWritesNothing) {
   const auto dir = temp_dir("bad");
   const auto out = dir / "out.json";
   write_text(dir / "malformed.json", "{\"env\": {");
+  write_text(dir / "sparse.json", "");
   write_text(dir / "unknown.json", R"({"env": {"bogus": 1}})");
   write_text(dir / "wrongtype.json", R"({"sweep": {"seeds": "three"}})");
   write_text(dir / "topkey.json", R"({"sweeps": {}})");
@@ -78,6 +79,21 @@ TEST_P(BenchAllBadInput, ExitsTwoNamingTheFieldAndWritesNothing) {
                                       R"({"planner": "scan", "gu_count": 10, "altitude_m": 13, "seed": 1, "distance_m": "x"}]})");
   write_text(dir / "nanpaths.json", R"({"schema": "uavvlc.paths/1", "paths": [{"planner": "mine", "gu_count": 4, )"
                                     R"("altitude": "opt", "seed": 1, "waypoints": [[0.0, 0.0], [NaN, 3.0]]}]})");
+  // Documents whose one run no judge could have written (merge reads them back).
+  const auto one_run = [&](const char* name, const nlohmann::json& change) {
+    nlohmann::json run = {{"planner", "scan"}, {"gu_count", 10}, {"altitude_m", 13}, {"seed", 1}, {"status", "exact"},
+                          {"served_all", true}, {"served_count", 10}, {"distance_m", 400}, {"slots", 200},
+                          {"plan_time_s", 0.001}};
+    run.update(change);
+    write_text(dir / name, nlohmann::json({{"schema", "uavvlc.bench/1"}, {"complete", true},
+                                           {"config", nlohmann::json::object()}, {"runs", nlohmann::json::array({run})}}).dump());
+  };
+  one_run("negdist.json", {{"distance_m", -5e8}});
+  one_run("overserved.json", {{"served_count", 11}});
+  one_run("badstatus.json", {{"status", "great"}});
+  one_run("strslots.json", {{"slots", "200"}});
+  fs::resize_file(dir / "sparse.json", 0);
+  fs::resize_file(dir / "sparse.json", (std::uintmax_t{1} << 30) + 1);  // sparse: no disk, no time
   fs::create_directories(dir / "afolder");
   const auto fixtures = std::distance(fs::directory_iterator(dir), fs::directory_iterator{});
   std::string args = GetParam().args;
@@ -172,6 +188,40 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--planners scan --gu-counts 10 --seeds 1 --set env.D_m=1e6", "env.D_m = 1e+06: scan would need"},
                       BadInput{"merge DIR/out.json DIR/damagedrun.json", "runs[0]: a damaged run"},
                       BadInput{"score DIR/nanpaths.json", "paths[0].waypoints[1][0]: NaN is not a number; allowed: finite coordinates in [0, 100]"},
+                      // An empty value is a mistake, never "not given" (which would run the defaults).
+                      BadInput{"--planners ''", "--planners: an empty value is not allowed"},
+                      BadInput{"--gu-counts ''", "--gu-counts: an empty value is not allowed"},
+                      BadInput{"--altitudes ''", "--altitudes: an empty value is not allowed"},
+                      BadInput{"--shard ''", "--shard: an empty value is not allowed"},
+                      BadInput{"--resume ''", "--resume: an empty value is not allowed"},
+                      BadInput{"--config ''", "--config: an empty value is not allowed"},
+                      BadInput{"--preset ''", "--preset: an empty value is not allowed"},
+                      BadInput{"--best-known ''", "--best-known: an empty value is not allowed"},
+                      BadInput{"--ompl-log ''", "--ompl-log: an empty value is not allowed"},
+                      BadInput{"--out ''", "--out: an empty value is not allowed"},
+                      BadInput{"--seeds ''", "--seeds: an empty value is not allowed"},
+                      BadInput{"merge '' DIR/unknown.json", "OUT: an empty value is not allowed"},
+                      BadInput{"score ''", "PATHS: an empty value is not allowed"},
+                      // Runs read back pass the checks of a run just made.
+                      BadInput{"merge DIR/out.json DIR/negdist.json", "runs[0]: a damaged run: distance_m is -500000000.0; allowed: a number in [0, inf]"},
+                      BadInput{"merge DIR/out.json DIR/overserved.json", "runs[0]: a damaged run: served_count is 11; allowed: an integer in [0, 10]"},
+                      BadInput{"merge DIR/out.json DIR/badstatus.json", "runs[0]: a damaged run: status is \"great\"; allowed: exact, approximate, timeout or failed"},
+                      BadInput{"merge DIR/out.json DIR/strslots.json", "runs[0]: a damaged run: slots is \"200\"; allowed: an integer in"},
+                      // Endless or huge inputs: refused at a cap, never read until memory runs out.
+                      BadInput{"--config /dev/zero", "--config /dev/zero: binary data (a NUL byte at offset 0)"},
+                      BadInput{"--resume /dev/zero", "--resume /dev/zero: binary data"},
+                      BadInput{"merge DIR/out.json /dev/zero", "merge IN /dev/zero: binary data"},
+                      BadInput{"score /dev/zero", "score PATHS /dev/zero: binary data"},
+                      BadInput{"--instance /dev/zero", "--instance /dev/zero: binary data"},
+                      BadInput{"--config DIR/sparse.json", "sparse.json: larger than 1024 MiB, the most the suite reads from one input file"},
+                      BadInput{"score DIR/sparse.json", "sparse.json: larger than 1024 MiB"},
+                      // Networks and batch workspaces beyond physical memory (about 220 GB here).
+                      BadInput{"--planners td3 --gu-counts 10 --seeds 1 --set planners.td3.hidden=4096,4096,4096,4096,4096,4096,4096,4096 "
+                               "--set planners.td3.batch=65536",
+                               "planners.td3.hidden = \"4096,4096,4096,4096,4096,4096,4096,4096\", planners.td3.batch = 65536: the "
+                               "networks and their batch workspaces would need about"},
+                      // An output that is not a regular file.
+                      BadInput{"--out /dev/null", "--out /dev/null: is not a regular file (a FIFO, device or socket)"},
                       // 1e8 transitions of 4912 B at I = 300: 491 GB, more than any machine we run on.
                       BadInput{"--planners td3 --gu-counts 10,300 --seeds 1 --set planners.td3.buffer_capacity=100000000",
                                "planners.td3.buffer_capacity = 100000000: the replay buffer would need 491 GB at I = 300"}),

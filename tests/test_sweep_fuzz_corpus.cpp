@@ -43,3 +43,16 @@ TEST(SweepFuzzCorpus, InstanceParser) { replay("instance", uavvlc::fuzz::instanc
 
 TEST(SweepFuzzCorpus, Td3CheckpointReader) { replay("td3_checkpoint", uavvlc::fuzz::td3_checkpoint_input); }
 TEST(SweepFuzzCorpus, PathsFileReader) { replay("paths", uavvlc::fuzz::paths_input); }
+TEST(SweepFuzzCorpus, Td3ProgressReader) { replay("td3_progress", uavvlc::fuzz::td3_progress_input); }
+
+// The corpus starts the fuzzer from files that load: a damaged one is the fuzzer's to make.
+TEST(SweepFuzzCorpus, Td3ProgressCorpusHoldsLoadableFiles) {
+  const fs::path dir = fs::temp_directory_path() / ("uavvlc_progress_corpus_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto st = uavvlc::fuzz::progress_state();
+  uavvlc::td3::save_checkpoint(st.agent, (dir / "agent.ckpt").string(), true);
+  fs::copy_file(fs::path(UAVVLC_SOURCE_DIR) / "fuzz/corpus/td3_progress/episode3.json", dir / "run.json");
+  ASSERT_TRUE(uavvlc::td3::load_progress(st, (dir / "run.json").string(), uavvlc::fuzz::progress_fingerprint()));
+  EXPECT_EQ(st.episode, 3);
+  fs::remove_all(dir);
+}

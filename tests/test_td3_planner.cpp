@@ -270,3 +270,73 @@ TEST(Td3Planner, AProgressFileOfAnotherRunOrDamagedIsRefusedNamingIt) {
               ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr(file), HasSubstr("malformed"))));
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+std::string file_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+}  // namespace
+
+// One changed byte anywhere in a progress file or its agent file would change the resumed
+// training: both carry a checksum, and a mismatch is refused naming the file.
+TEST(Td3Planner, OneFlippedByteInAProgressOrAgentFileIsRefusedNamingIt) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
+  auto cfg = small_budget();
+  cfg["buffer_capacity"] = 20000;
+  auto p = make_planner("td3");
+  p->set_params(cfg);
+  const auto dir = std::filesystem::temp_directory_path() / ("uavvlc_td3_flip_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string file = (dir / "run.json").string();
+  p->set_progress_file({file, 0.0});
+  p->solve(sc, 7, TerminationCondition());
+  const std::string progress = file_text(file);
+  const std::string agent = (dir / nlohmann::json::parse(progress).at("agent_file").get<std::string>()).string();
+  const std::string weights = file_text(agent);
+  using ::testing::HasSubstr;
+  std::string flipped = weights;
+  flipped[weights.size() / 2] = static_cast<char>(flipped[weights.size() / 2] ^ 0x01);  // inside a float payload
+  write_file(agent, flipped);
+  EXPECT_THAT([&] { p->solve(sc, 7, TerminationCondition()); },
+              ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr(agent), HasSubstr("checksum mismatch"))));
+  write_file(agent, weights);
+  std::string edited = progress;
+  const auto digit = edited.find_first_of("123456789", edited.find("\"curve\""));
+  edited[digit] = edited[digit] == '9' ? '8' : static_cast<char>(edited[digit] + 1);
+  write_file(file, edited);
+  EXPECT_THAT([&] { p->solve(sc, 7, TerminationCondition()); },
+              ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr(file), HasSubstr("checksum mismatch"))));
+  write_file(file, progress);
+  EXPECT_NO_THROW(p->solve(sc, 7, TerminationCondition()));  // the undamaged pair still resumes
+  std::filesystem::remove_all(dir);
+}
+
+// A fresh start never reads a progress file left behind; a resumed one refuses the file of
+// a sweep of another config (ProgressFile::context).
+TEST(Td3Planner, AFreshStartIgnoresAnOldProgressFileAndAnotherSweepsFileIsRefused) {
+  const Channel ch(preset("paper-calibrated"));
+  const Scenario sc = make_scenario(ch, 5, ch.optimal_altitude(), 3);
+  auto cfg = small_budget();
+  cfg["buffer_capacity"] = 20000;
+  auto p = make_planner("td3");
+  p->set_params(cfg);
+  const auto whole = p->solve(sc, 7, TerminationCondition());
+  const auto dir = std::filesystem::temp_directory_path() / ("uavvlc_td3_fresh_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "run.json").string();
+  write_file(file, "left behind by an earlier run");
+  p->set_progress_file({file, 0.0, false, "sweep-a"});
+  const auto fresh = p->solve(sc, 7, TerminationCondition());
+  EXPECT_EQ(fresh.path, whole.path);
+  EXPECT_EQ(fresh.info.at("learning_curve"), whole.info.at("learning_curve"));
+  auto q = make_planner("td3");
+  q->set_params(cfg);
+  q->set_progress_file({file, 0.0, true, "sweep-b"});
+  EXPECT_THAT([&] { q->solve(sc, 7, TerminationCondition()); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("written by a sweep of another config")));
+  std::filesystem::remove_all(dir);
+}

@@ -8,13 +8,30 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 
 #include "util/errors.hpp"
 
 namespace uavvlc {
 
-void check_writable(const std::string& path, const std::string& flag) {
+std::string output_target(const std::string& path, const std::string& flag) {
   namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p(path);
+  if (fs::is_symlink(fs::symlink_status(p, ec))) {  // written through to its target, never replaced
+    p = fs::weakly_canonical(p, ec);
+    if (ec) throw InputError(flag + " " + path + ": a symbolic link that cannot be followed: " + ec.message());
+  }
+  const auto st = fs::status(p, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st))
+    throw InputError(flag + " " + path + ": is not a regular file (a FIFO, device or socket); outputs are written "
+                     "as regular files only");
+  return p.string();
+}
+
+void check_writable(const std::string& user_path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  const std::string path = output_target(user_path, flag);
   const fs::path p(path);
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::error_code ec;
@@ -31,8 +48,41 @@ void check_writable(const std::string& path, const std::string& flag) {
   std::remove(probe.c_str());
 }
 
-void write_file_atomic(const std::string& path, const std::string& content, const std::string& flag) {
-  check_writable(path, flag);
+std::string read_text_capped(const std::string& path, const std::string& what, std::size_t cap) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(what + " " + path + ": cannot be read (a folder)");
+  const std::string too_big = what + " " + path + ": larger than " + std::to_string(cap >> 20) +
+                              " MiB, the most the suite reads from one input file";
+  if (fs::is_regular_file(path, ec) && fs::file_size(path, ec) > cap && !ec) throw InputError(too_big);
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(what + " " + path + ": cannot be read");
+  std::string text;
+  std::string chunk(std::size_t{1} << 20, '\0');
+  while (f) {  // devices and pipes have no size: the cap is checked as they are read
+    f.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto n = static_cast<std::size_t>(f.gcount());
+    if (const auto nul = std::string_view(chunk.data(), n).find('\0'); nul != std::string_view::npos)
+      throw InputError(what + " " + path + ": binary data (a NUL byte at offset " + std::to_string(text.size() + nul) +
+                       "), not a text file");
+    if (text.size() + n > cap) throw InputError(too_big);
+    text.append(chunk.data(), n);
+  }
+  if (f.bad()) throw InputError(what + " " + path + ": cannot be read");
+  return text;
+}
+
+void refuse_same_file(const std::string& out, const std::string& out_flag, const std::string& in,
+                      const std::string& in_flag) {
+  std::error_code ec;
+  if (!std::filesystem::equivalent(out, in, ec) || ec) return;  // either missing: not the same file
+  throw InputError(out_flag + " " + out + " is the same file as " + in_flag + " " + in +
+                   ": writing it would destroy the input; choose another " + out_flag);
+}
+
+void write_file_atomic(const std::string& user_path, const std::string& content, const std::string& flag) {
+  check_writable(user_path, flag);
+  const std::string path = output_target(user_path, flag);  // a symlink's target, replaced whole
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   // POSIX calls, so that a full disk (ENOSPC at write, or only at fsync/close on some file
   // systems) is seen and named; the previous complete file stays until the rename.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "util/errors.hpp"
+#include "util/files.hpp"
 
 namespace uavvlc {
 namespace {
@@ -175,8 +176,7 @@ CetspInstance parse_cetsp_instance(std::istream& in, const std::string& name, do
 }
 
 CetspInstance load_cetsp_instance(const std::string& path, double d_max_m) {
-  std::ifstream f(path);
-  if (!f) throw InputError("--instance " + path + ": cannot be read");
+  std::istringstream f(read_text_capped(path, "--instance"));  // util/files.hpp: bounded, no NUL bytes
   return parse_cetsp_instance(f, path, d_max_m);
 }
 

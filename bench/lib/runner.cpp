@@ -17,7 +17,9 @@
 #include <unordered_map>
 
 #include "bench/lib/report.hpp"
+#include "bench/lib/run_check.hpp"
 #include "util/errors.hpp"
+#include "util/files.hpp"
 #include "planners/planner.hpp"
 
 namespace uavvlc {
@@ -57,11 +59,7 @@ std::string run_key(const nlohmann::json& run, const std::string& where) {
 
 void check_run_fields(const nlohmann::json& run, const std::string& where) {
   (void)run_key(run, where);
-  auto number = [&](const char* k) { return run.contains(k) && run[k].is_number(); };
-  if (!number("distance_m") || !number("plan_time_s") || !run.contains("served_all") || !run["served_all"].is_boolean() ||
-      (run.contains("gap") && !run["gap"].is_null() && !run["gap"].is_number()))
-    throw InputError(where + ": a damaged run: distance_m and plan_time_s must be numbers, served_all true or false, "
-                             "gap a number or null");
+  check_run(run, where);  // bench/lib/run_check.hpp: every field a summary could read
 }
 
 bool is_timing_key(const std::string& k) {
@@ -114,10 +112,7 @@ std::string config_difference(const nlohmann::json& mine, const nlohmann::json& 
 constexpr int kMaxJsonDepth = 64;
 
 nlohmann::json read_json_file(const std::string& path, const std::string& flag) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(flag + " " + path + ": cannot be read (a folder)");
-  std::ifstream f(path);
-  if (!f) throw InputError(flag + " " + path + ": cannot be read");
+  const std::string f = read_text_capped(path, flag);  // util/files.hpp: bounded, no NUL bytes
   const auto shallow = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
     if (depth > kMaxJsonDepth)
       throw InputError(flag + " " + path + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
@@ -163,7 +158,8 @@ ProgressFile progress_file_of(const RunnerOptions& opt, const Cell& cell) {
   std::ostringstream name;
   name << cell.planner << ".I" << cell.gu_count << ".h" << nlohmann::json(cell.altitude_m).dump() << ".s" << cell.seed
        << "." << opt.progress_tag << ".json";
-  return {(std::filesystem::path(opt.progress_dir) / name.str()).string(), opt.checkpoint_s};
+  return {(std::filesystem::path(opt.progress_dir) / name.str()).string(), opt.checkpoint_s, opt.resume,
+          opt.progress_tag};
 }
 
 std::string progress_tag_of(const nlohmann::json& config) {

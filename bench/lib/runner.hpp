@@ -68,6 +68,8 @@ struct RunnerOptions {
   // Non-empty (with checkpoint_s > 0): each running cell's planner may keep its progress in
   // this folder, written every checkpoint_s (progress_file_of); the tag tells sweeps apart.
   std::string progress_dir, progress_tag;
+  // false (a sweep without --resume): progress files are written but never read.
+  bool resume = true;
 };
 
 // The progress file of `cell` under `opt` (none when opt.progress_dir is empty or

@@ -19,6 +19,7 @@
 #include "bench/lib/runner.hpp"
 #include "bench/lib/sweep.hpp"
 #include "util/errors.hpp"
+#include "util/files.hpp"
 #include "env/scenario.hpp"
 
 namespace uavvlc {
@@ -311,13 +312,7 @@ nlohmann::json parse_paths_text(const std::string& text, const std::string& name
 
 nlohmann::json read_paths_file(const std::string& path) {
   const std::string name = "score PATHS " + path;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(name + ": cannot be read (a folder)");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(name + ": cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (f.bad()) throw InputError(name + ": cannot be read");
-  return parse_paths_text(text, name);
+  return parse_paths_text(read_text_capped(path, "score PATHS"), name);  // util/files.hpp: bounded
 }
 
 std::size_t check_paths(const nlohmann::json& doc) { return validate(doc).second.size(); }
@@ -327,6 +322,7 @@ nlohmann::json score_paths(const nlohmann::json& doc, bool record_paths) {
   const Channel ch(cfg.env);
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& e : entries) {
+    if (TerminationCondition::interrupt_flag().load()) break;  // Ctrl-C: the caller writes nothing
     Scenario sc = make_scenario(ch, e.cell.gu_count, e.cell.altitude_m, static_cast<std::uint64_t>(e.cell.seed));
     sc.closed_tour = cfg.closed_tour;
     PlanOutput out;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <fstream>
 
+#include "util/checksum.hpp"
 #include "util/errors.hpp"
 
 namespace uavvlc::td3 {
@@ -63,8 +64,8 @@ struct CheckpointAccess {
     else
       f.range("buffer_next", next, 0, capacity - 1);
     R.restore(static_cast<int>(size), static_cast<int>(next));
-    // Version 2 keeps the filled transitions only (a ring fills from slot 0); version 1 the whole ring.
-    const Eigen::Index cols = f.version() >= 2 ? size : capacity;
+    // The filled transitions only (a ring fills from slot 0).
+    const Eigen::Index cols = size;
     f("buffer_s", R.states().leftCols(cols));
     f("buffer_a", R.actions().leftCols(cols));
     f("buffer_r", R.rewards().leftCols(cols));
@@ -76,18 +77,25 @@ struct CheckpointAccess {
 namespace {
 
 constexpr char kMagic[] = "UAVVLCTD3";
-constexpr std::uint32_t kVersion = 2;  // the version written; 1 and 2 are read
+// Version 3 ends with the checksum of every byte before it; only it is read, so that a
+// damaged file (one flipped bit in a weight changes the resumed training) is always refused.
+constexpr std::uint32_t kVersion = 3;
 
 struct Writer {
   std::ofstream& out;
+  Fnv1a64 sum{};
+  void put(const char* p, std::size_t n) {
+    out.write(p, static_cast<std::streamsize>(n));
+    sum.add(p, n);
+  }
   template <class T>
   void raw(const T& v) {
-    out.write(reinterpret_cast<const char*>(&v), sizeof(T));
+    put(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   void name(const char* n) {
     const auto len = static_cast<std::uint32_t>(std::strlen(n));
     raw(len);
-    out.write(n, len);
+    put(n, len);
   }
   void operator()(const char* n, std::int64_t& v) {
     name(n);
@@ -101,7 +109,7 @@ struct Writer {
     raw(static_cast<std::int64_t>(m.rows()));
     raw(static_cast<std::int64_t>(m.cols()));
     for (Eigen::Index c = 0; c < m.cols(); ++c)  // column by column: m may be rows of a larger matrix
-      out.write(reinterpret_cast<const char*>(m.col(c).data()), static_cast<std::streamsize>(sizeof(float) * m.rows()));
+      put(reinterpret_cast<const char*>(m.col(c).data()), sizeof(float) * static_cast<std::size_t>(m.rows()));
   }
   void range(const char*, std::int64_t, std::int64_t, std::int64_t) {}
   std::uint32_t version() const { return kVersion; }
@@ -111,18 +119,24 @@ struct Reader {
   std::ifstream& in;
   const std::string& path;
   std::uint32_t file_version = kVersion;
+  Fnv1a64 sum{};
+  bool get(char* p, std::size_t n) {
+    if (!in.read(p, static_cast<std::streamsize>(n))) return false;
+    sum.add(p, n);
+    return true;
+  }
   std::uint32_t version() const { return file_version; }
   std::string where(const std::string& what) const { return "checkpoint " + path + ": " + what; }
   template <class T>
   T raw(const char* what) {
     T v{};
-    if (!in.read(reinterpret_cast<char*>(&v), sizeof(T))) throw InputError(where("truncated at " + std::string(what)));
+    if (!get(reinterpret_cast<char*>(&v), sizeof(T))) throw InputError(where("truncated at " + std::string(what)));
     return v;
   }
   void expect(const char* n, std::uint8_t kind) {
     const auto len = raw<std::uint32_t>(n);
     std::string got(len < 256 ? len : 0, '\0');
-    if (len >= 256 || !in.read(got.data(), len) || got != n)
+    if (len >= 256 || !get(got.data(), len) || got != n)
       throw InputError(where("expected item " + std::string(n) + ", found \"" + got + "\" (damaged file?)"));
     if (raw<std::uint8_t>(n) != kind) throw InputError(where("item " + std::string(n) + " has the wrong kind"));
   }
@@ -139,7 +153,7 @@ struct Reader {
                              " but this agent has " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) +
                              " (different state size, hidden sizes or buffer capacity)"));
     for (Eigen::Index col = 0; col < m.cols(); ++col)
-      if (!in.read(reinterpret_cast<char*>(m.col(col).data()), static_cast<std::streamsize>(sizeof(float) * m.rows())))
+      if (!get(reinterpret_cast<char*>(m.col(col).data()), sizeof(float) * static_cast<std::size_t>(m.rows())))
         throw InputError(where("truncated in " + std::string(n)));
   }
   void range(const char* n, std::int64_t v, std::int64_t lo, std::int64_t hi) {
@@ -154,25 +168,33 @@ struct Reader {
 void save_checkpoint(Td3Agent& agent, const std::string& path, bool with_buffer) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError("checkpoint " + path + ": cannot be written");
-  out.write(kMagic, sizeof(kMagic) - 1);
   Writer w{out};
+  w.put(kMagic, sizeof(kMagic) - 1);
   w.raw(kVersion);
   CheckpointAccess::visit(agent, w, with_buffer);
+  const std::uint64_t sum = w.sum.value();
+  out.write(reinterpret_cast<const char*>(&sum), sizeof(sum));
   if (!out) throw InputError("checkpoint " + path + ": write failed");
 }
 
 void load_checkpoint(Td3Agent& agent, const std::string& path, bool with_buffer) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("checkpoint " + path + ": cannot be read");
-  char magic[sizeof(kMagic) - 1];
-  if (!in.read(magic, sizeof(magic)) || std::memcmp(magic, kMagic, sizeof(magic)) != 0)
-    throw InputError("checkpoint " + path + ": not a TD3 checkpoint (bad magic)");
   Reader r{in, path};
+  char magic[sizeof(kMagic) - 1];
+  if (!r.get(magic, sizeof(magic)) || std::memcmp(magic, kMagic, sizeof(magic)) != 0)
+    throw InputError("checkpoint " + path + ": not a TD3 checkpoint (bad magic)");
   r.file_version = r.raw<std::uint32_t>("version");
-  if (r.file_version != 1 && r.file_version != kVersion)
-    throw InputError("checkpoint " + path + ": unsupported version " + std::to_string(r.file_version));
+  if (r.file_version != kVersion)
+    throw InputError("checkpoint " + path + ": unsupported version " + std::to_string(r.file_version) +
+                     " (this build reads version " + std::to_string(kVersion) + ", which carries a checksum)");
   Td3Agent loaded = agent;  // read into a copy: a damaged file leaves `agent` as it was
   CheckpointAccess::visit(loaded, r, with_buffer);
+  const std::uint64_t computed = r.sum.value();
+  std::uint64_t stored = 0;
+  if (!in.read(reinterpret_cast<char*>(&stored), sizeof(stored))) throw InputError(r.where("truncated at the checksum"));
+  if (stored != computed)
+    throw InputError(r.where("checksum mismatch: the file is damaged; delete it (and its progress file) to train afresh"));
   if (in.peek() != std::char_traits<char>::eof()) throw InputError(r.where("trailing bytes after the last item"));
   agent = std::move(loaded);
 }

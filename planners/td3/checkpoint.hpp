@@ -7,8 +7,8 @@
 // Format (little-endian): "UAVVLCTD3" magic, u32 version, then every item of the
 // checkpoint visitor (checkpoint.cpp) in order as {u32 name length, name, u8 kind, payload}:
 // kind 0 = int64; kind 1 = float matrix {i64 rows, i64 cols, rows*cols float32 column-major};
-// nothing after the last item. Version 2 (written) stores the buffer's filled transitions
-// only, version 1 (still read) its whole capacity.
+// then a u64 FNV-1a checksum of every byte before it (util/checksum.hpp); nothing after it.
+// Version 3 (the only one read) stores the buffer's filled transitions only.
 #include <string>
 
 #include "planners/td3/td3_agent.hpp"
@@ -19,7 +19,7 @@ void save_checkpoint(Td3Agent& agent, const std::string& path, bool with_buffer 
 // The agent must have been built with the same dimensions, hidden sizes and (with the
 // buffer) buffer capacity. A mismatch, a value out of range (a buffer size above the
 // capacity, a negative step count) or a damaged file (bad magic, truncated, an item
-// out of order, trailing bytes) throws InputError naming the file and the item, and
+// out of order, trailing bytes, a checksum mismatch) throws InputError naming the file and the item, and
 // leaves the agent unchanged.
 void load_checkpoint(Td3Agent& agent, const std::string& path, bool with_buffer = true);
 

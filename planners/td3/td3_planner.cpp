@@ -17,6 +17,7 @@
 #include "util/text.hpp"
 #include "planners/planner.hpp"
 #include "planners/td3/learning_curve.hpp"
+#include "planners/td3/memory_estimate.hpp"
 #include "planners/td3/n_step.hpp"
 #include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
@@ -162,8 +163,10 @@ class Td3Planner final : public Planner {
   PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override;
   // The replay buffer is allocated whole when training starts: refuse one that cannot fit.
   void check_resources(int gu_count) const override {
-    check_buffer_fits("planners." + name() + ".buffer_capacity", o_.buffer_capacity,
-                      PheromoneEnv::state_dim_for(gu_count, o_.nearest_k), PheromoneEnv::action_dim(), gu_count);
+    const int sd = PheromoneEnv::state_dim_for(gu_count, o_.nearest_k), ad = PheromoneEnv::action_dim();
+    check_buffer_fits("planners." + name() + ".buffer_capacity", o_.buffer_capacity, sd, ad, gu_count);
+    check_networks_fit("planners." + name(), o_.hidden, sd, ad, hyper(), gu_count,  // memory_estimate.hpp
+                       ReplayBuffer::bytes_for(sd, ad, o_.buffer_capacity), physical_memory_bytes());
   }
 
  private:
@@ -363,7 +366,9 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
 nlohmann::json Td3Planner::fingerprint(const Scenario& sc, std::uint64_t seed) const {
   nlohmann::json params = this->params();
   params.erase("progress");
-  return {{"planner", name()}, {"params", params}, {"scenario", sc}, {"seed", seed}};
+  nlohmann::json fp = {{"planner", name()}, {"params", params}, {"scenario", sc}, {"seed", seed}};
+  if (!progress_file().context.empty()) fp["context"] = progress_file().context;  // the sweep's config
+  return fp;
 }
 
 // Algorithm 1's outer loop from st.episode on, with a greedy evaluation every eval_every
@@ -415,7 +420,7 @@ PlanOutput Td3Planner::solve(const Scenario& sc, std::uint64_t seed, const Termi
                    Rng(mix_seed(seed, 0xE8))};
   st.best = {st.agent.actor(), {}, 0, false};
   const nlohmann::json fp = fingerprint(sc, seed);
-  if (!progress_file().path.empty()) load_progress(st, progress_file().path, fp);
+  if (!progress_file().path.empty() && progress_file().resume) load_progress(st, progress_file().path, fp);
   const bool stopped = train(sc, env, eval_env, st, stop, fp);
 
   const Rollout final_r = greedy_rollout(st.agent.actor(), eval_env);

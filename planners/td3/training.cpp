@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "util/checksum.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
 #include "planners/td3/checkpoint.hpp"
@@ -82,7 +83,9 @@ void Snapshot::offer(const Mlp& a, const Rollout& r, int ep) {
 namespace {
 
 constexpr const char* kFormat = "uavvlc.td3-progress";
-constexpr int kVersion = 1;
+// Version 2 carries `checksum`: FNV-1a of the document without it, as written (dump() is
+// canonical: sorted keys, shortest round-trip numbers), so any changed byte is refused.
+constexpr int kVersion = 2;
 
 // A network's weights, layer by layer, each matrix column-major.
 nlohmann::json weights_json(const Mlp& m) {
@@ -131,7 +134,7 @@ void save_progress(TrainingState& st, const std::string& path, const nlohmann::j
   std::error_code ec;
   fs::create_directories(folder_of(path), ec);  // the caller names the folder; the first save makes it
   save_checkpoint(st.agent, (folder_of(path) / agent_name).string(), true);
-  const nlohmann::json j = {{"format", kFormat},
+  nlohmann::json j = {{"format", kFormat},
                             {"version", kVersion},
                             {"fingerprint", fingerprint},
                             {"episode", st.episode},
@@ -142,6 +145,7 @@ void save_progress(TrainingState& st, const std::string& path, const nlohmann::j
                             {"best", {{"have", st.best.have}, {"episode", st.best.episode},
                                       {"rollout", st.best.rollout}, {"actor", weights_json(st.best.actor)}}},
                             {"agent_file", agent_name}};
+  j["checksum"] = fnv1a64_hex(j.dump());
   write_file_atomic(path, j.dump() + "\n", "progress file");
   remove_other_agent_files(path, agent_name);
 }
@@ -159,15 +163,26 @@ struct Progress {
 };
 
 // The JSON part of a progress file, parsed and checked, into `out`; returns the agent file's path.
-std::string read_progress_json(const std::string& path, const nlohmann::json& fingerprint, Progress& out) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot be read");
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+std::string read_progress_json(const std::string& path, const std::string& text, const nlohmann::json& fingerprint,
+                               Progress& out) {
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError("malformed JSON");
   if (j.value("format", "") != kFormat || j.value("version", 0) != kVersion)
     throw InputError(std::string("not a ") + kFormat + " file of version " + std::to_string(kVersion));
-  if (j.at("fingerprint") != fingerprint)
-    throw InputError("written for another run (planner, parameters, scenario or seed differ)");
+  const nlohmann::json stored = j["checksum"];
+  j.erase("checksum");
+  if (!stored.is_string() || stored.get<std::string>() != fnv1a64_hex(j.dump()))
+    throw InputError("checksum mismatch: the file is damaged");
+  if (j.at("fingerprint") != fingerprint) {
+    const auto& theirs = j.at("fingerprint");
+    std::string what = "planner, parameters, scenario or seed differ";
+    for (const char* k : {"context", "planner", "params", "scenario", "seed"})
+      if (!theirs.is_object() || theirs.value(k, nlohmann::json()) != fingerprint.value(k, nlohmann::json())) {
+        what = std::string(k) == "context" ? "written by a sweep of another config" : std::string("its ") + k + " differs";
+        break;
+      }
+    throw InputError("written for another run (" + what + ")");
+  }
   j.at("episode").get_to(out.episode);
   j.at("transitions").get_to(out.transitions);
   j.at("elapsed_s").get_to(out.elapsed_s);
@@ -192,8 +207,9 @@ bool load_progress(TrainingState& st, const std::string& path, const nlohmann::j
   if (!fs::exists(path, ec)) return false;
   Progress r{st.explore, {}, {st.best.actor, {}, 0, false}};
   std::string agent_file;
+  const std::string text = read_text_capped(path, "progress file");  // util/files.hpp: bounded, named
   try {
-    agent_file = read_progress_json(path, fingerprint, r);
+    agent_file = read_progress_json(path, text, fingerprint, r);
   } catch (const nlohmann::json::exception& e) {
     throw InputError("progress file " + path + ": damaged (" + e.what() + "); delete it to train afresh");
   } catch (const InputError& e) {
