@@ -135,6 +135,34 @@ def main():
         check(r.returncode == 2 and "config.env differs" in r.stderr, f"different envs rejected: {r.stderr.strip()}")
         r = plot(os.path.join(tmp, "missing"), os.path.join(tmp, "nope.json"))
         check(r.returncode == 2 and "cannot be read" in r.stderr, f"missing file rejected: {r.stderr.strip()}")
+
+        # Closed-tour and open-path documents measure different distances: refused together.
+        tour = copy.deepcopy(doc)
+        tour["config"]["closed_tour"] = True
+        tour_path = os.path.join(tmp, "tour.json")
+        json.dump(tour, open(tour_path, "w"))
+        r = plot(os.path.join(tmp, "tourmix"), small, tour_path)
+        check(r.returncode == 2 and "config.closed_tour is true" in r.stderr and "cannot share a figure" in r.stderr
+              and not os.path.exists(os.path.join(tmp, "tourmix", "report.md")),
+              f"closed tour mixed with open paths rejected: {r.stderr.strip()}")
+
+        # A full disk while a figure is written: the previous figure stays whole, no temporary is left.
+        png = os.path.join(out1, "fig3_distance_vs_I.png")
+        before = open(png, "rb").read()
+        full_disk = (
+            "import errno, runpy, sys\n"
+            "import matplotlib\nmatplotlib.use('Agg')\nimport matplotlib.figure as mf\n"
+            "def savefig(self, fname, *a, **k):\n"
+            "    open(fname, 'wb').close()\n"
+            "    raise OSError(errno.ENOSPC, 'No space left on device', str(fname))\n"
+            "mf.Figure.savefig = savefig\n"
+            f"sys.argv = [{TOOL!r}, '--out', {out1!r}, {small!r}]\n"
+            f"sys.exit(runpy.run_path({TOOL!r}, run_name='__main__'))\n")
+        r = run(["/usr/bin/python3", "-c", full_disk])
+        check(r.returncode == 2 and "No space left on device" in r.stderr and "Traceback" not in r.stderr,
+              f"full disk reported: {r.returncode} {r.stderr.strip()[-300:]}")
+        check(open(png, "rb").read() == before, "full disk: the previous PNG is unchanged (not 0 bytes)")
+        check(not [f for f in os.listdir(out1) if ".tmp." in f], f"full disk: no temporary left: {os.listdir(out1)}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"test_plot_figures: {len(FAILURES)} failure(s)")

@@ -115,6 +115,13 @@ def merge(paths):
             if a != b:
                 raise InputError(f"{p}: {key} differs from {paths[0]}; runs of different environments "
                                  "cannot share a figure")
+        # A closed tour also flies back to the start: its distances are not comparable with open paths.
+        tour = [bool(x["config"].get("closed_tour", False)) for x in (ref, d)]
+        if tour[0] != tour[1]:
+            kind = {True: "a closed tour", False: "an open path"}
+            raise InputError(f"{p}: config.closed_tour is {str(tour[1]).lower()} ({kind[tour[1]]}) but "
+                             f"{str(tour[0]).lower()} in {paths[0]} ({kind[tour[0]]}); closed-tour and open-path "
+                             "documents cannot share a figure: plot them separately")
     runs, seen = [], set()
     for p, d in zip(paths, docs):
         for r in d["runs"]:
@@ -162,11 +169,34 @@ def cell_stats(runs):
     return cells
 
 
+def write_atomic(path, write):
+    """write(tmp) into a temporary file beside `path`, then a rename: a full disk or a crash
+    leaves the previous `path` (or none), never a truncated one."""
+    tmp = f"{path}.tmp.{os.getpid()}"
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_text(path, text):
+    def write(tmp):
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
+    write_atomic(path, write)
+
+
 def save(fig, out, name, written):
-    for ext in ("png", "svg"):
-        meta = {"Date": None} if ext == "svg" else {"Software": None}
-        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=150, bbox_inches="tight", metadata=meta)
-    plt.close(fig)
+    try:
+        for ext in ("png", "svg"):
+            meta = {"Date": None} if ext == "svg" else {"Software": None}
+            write_atomic(os.path.join(out, f"{name}.{ext}"),
+                         lambda tmp: fig.savefig(tmp, format=ext, dpi=150, bbox_inches="tight", metadata=meta))
+    finally:
+        plt.close(fig)
     written.append(name)
 
 
@@ -506,12 +536,23 @@ def main(argv=None):
         fig2a(cells, args.h_opt, args.out, written, notes, lines)
         fig2b(runs, args, args.out, written, notes)
         fig2c(runs, args, args.out, written, notes, lines)
+        write_reports(args, docs, at_opt, written, notes, lines)
     except InputError as e:
         print(f"plot_figures: error: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # a full disk, a folder that cannot be written: the previous outputs stay
+        print(f"plot_figures: error: cannot write {e.filename or args.out}: {e.strerror}", file=sys.stderr)
+        return 2
+    for n in notes:
+        print(f"plot_figures: note: {n}", file=sys.stderr)
+    for n in written:
+        print(f"plot_figures: wrote {os.path.join(args.out, n)}.png/.svg")
+    return 0
+
+
+def write_reports(args, docs, at_opt, written, notes, lines):
     rows = table(at_opt) if at_opt else ["(no run at h*)"]
-    with open(os.path.join(args.out, "table.md"), "w", encoding="utf-8") as f:
-        f.write("\n".join(rows) + "\n")
+    write_text(os.path.join(args.out, "table.md"), "\n".join(rows) + "\n")
     inputs = [f"- `{os.path.basename(p)}`: profile {d['config'].get('profile', '?')}, "
               f"{len(d['runs'])} runs, planners {', '.join(order({r['planner'] for r in d['runs']}))}"
               for p, d in zip(args.files, docs)]
@@ -521,13 +562,7 @@ def main(argv=None):
                  "Mean ± std over runs that served every GU; gap = (distance - lower bound) / lower bound.", ""]
               + rows + [""] + lines + ["## Paper claims, measured", ""] + (claims(at_opt) or ["- (no planner present)"])
               + ["", "## Notes (left out, never faked)", ""] + ([f"- {n}" for n in notes] or ["- none"]))
-    with open(os.path.join(args.out, "report.md"), "w", encoding="utf-8") as f:
-        f.write("\n".join(report) + "\n")
-    for n in notes:
-        print(f"plot_figures: note: {n}", file=sys.stderr)
-    for n in written:
-        print(f"plot_figures: wrote {os.path.join(args.out, n)}.png/.svg")
-    return 0
+    write_text(os.path.join(args.out, "report.md"), "\n".join(report) + "\n")
 
 
 if __name__ == "__main__":

@@ -220,9 +220,9 @@ def train(gu_count, seed, overrides=None, max_steps=None, log=None):
                 first_all = ep + 1
             if best is None or better(g, best):
                 best, best_actor, best_ep = g, copy.deepcopy(agent.actor), ep + 1
-        if log and (ep + 1) % 50 == 0:
-            log(f"{PLANNER} I={gu_count} seed={seed} episode {ep + 1}: return {ret:.2f}, best {best['served']}/"
-                f"{gu_count} {best['distance_m']:.1f} m")
+        if log and (ep + 1) % 50 == 0:  # before the first greedy evaluation (eval_every > 50) there is no best
+            best_text = f"best {best['served']}/{gu_count} {best['distance_m']:.1f} m" if best else "no evaluation yet"
+            log(f"{PLANNER} I={gu_count} seed={seed} episode {ep + 1}: return {ret:.2f}, {best_text}")
     episodes_run = len(returns)
     train_s = time.perf_counter() - t0
     final = greedy_rollout(agent.actor, eval_env)
@@ -383,9 +383,17 @@ def compare(argv):
     for g in sorted({k[0] for k in a}):
         result["by_gu_count"][str(g)] = compare_group({k: v for k, v in a.items() if k[0] == g},
                                                       {k: v for k, v in b.items() if k[0] == g})
-    with open(argv[2], "w") as f:
-        json.dump(result, f, indent=1)
-        f.write("\n")
+    tmp = f"{argv[2]}.tmp.{os.getpid()}"  # beside, then a rename: a full disk never leaves half a file
+    try:
+        with open(tmp, "w") as f:
+            json.dump(result, f, indent=1)
+            f.write("\n")
+        os.replace(tmp, argv[2])
+    except OSError as e:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        print(f"td3_torch compare: error: cannot write {argv[2]}: {e.strerror}", file=sys.stderr)
+        return 2
     print(json.dumps(result, indent=1))
     return 0
 

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "bench/lib/config.hpp"
@@ -113,7 +114,12 @@ EnvParams params_from_config(const py::object& config) {
   return cfg.env;
 }
 
-Scenario scenario_for(const EnvParams& p, int gu_count, std::uint64_t seed, const py::object& altitude, bool closed) {
+Scenario scenario_for(const EnvParams& p, long long gu_count, long long seed, const py::object& altitude, bool closed) {
+  // The ranges bench_all and `bench_all score` accept, so that every layout made here can be scored.
+  if (seed < 1 || seed > 100000) throw InputError("seed = " + std::to_string(seed) + ": must be an integer in [1, 100000]");
+  if (gu_count < 1 || gu_count > kMaxGuCount)
+    throw InputError("gu_count = " + std::to_string(gu_count) + ": must be an integer in [1, " +
+                     std::to_string(kMaxGuCount) + "]");
   const Channel ch(p);
   double h = 0.0;
   if (py::isinstance<py::str>(altitude)) {
@@ -122,7 +128,7 @@ Scenario scenario_for(const EnvParams& p, int gu_count, std::uint64_t seed, cons
   } else {
     h = altitude.cast<double>();
   }
-  Scenario s = make_scenario(ch, gu_count, h, seed);
+  Scenario s = make_scenario(ch, static_cast<int>(gu_count), h, static_cast<std::uint64_t>(seed));
   s.closed_tour = closed;
   return s;
 }
@@ -249,12 +255,20 @@ void bind_pheromone_env(py::module_& m) {
         if (start.is_none()) e.env->reset(e.state);
         else {
           const auto xy = start.cast<std::pair<double, double>>();
+          const double d = e.env->mission().scenario().area_m;
+          for (const double v : {xy.first, xy.second})
+            if (!std::isfinite(v) || v < 0 || v > d)
+              throw InputError("start = (" + json(xy.first).dump() + ", " + json(xy.second).dump() +
+                               "): must be finite coordinates in [0, " + json(d).dump() + "]");
           e.env->reset(e.state, {xy.first, xy.second});
         }
         return vec_array(e.state);
       }, py::arg("start") = py::none())
       .def("step", [](PyPheromoneEnv& e, const py::array_t<float, py::array::c_style | py::array::forcecast>& a) {
         if (a.size() != 2) throw InputError("action: must hold 2 numbers in [-1, 1]");
+        if (!std::isfinite(a.data()[0]) || !std::isfinite(a.data()[1]))  // NaN would fly the mission on NaN
+          throw InputError("action = [" + std::to_string(a.data()[0]) + ", " + std::to_string(a.data()[1]) +
+                           "]: must be 2 finite numbers in [-1, 1]");
         e.action(0) = a.data()[0];
         e.action(1) = a.data()[1];
         const td3::EnvStep st = e.env->step(e.action, e.next);
@@ -304,6 +318,8 @@ PYBIND11_MODULE(_core, m) {
         "window = 0 is the planners' moving-average window max(10, episodes / 20); band: the planners' 0.05 of the range");
   m.def("score_paths", [](const py::object& doc, bool record) { return to_py(score_paths(from_py(doc), record)); },
         py::arg("paths_doc"), py::arg("record_paths") = false, "bench_all score on a uavvlc.paths/1 object.");
+  m.def("check_paths", [](const py::object& doc) { return check_paths(from_py(doc)); }, py::arg("paths_doc"),
+        "The checks bench_all score makes before replaying (ValueError naming the entry and field); the entry count.");
   m.attr("PATHS_SCHEMA") = kPathsSchema;
   m.attr("BENCH_SCHEMA") = kSchema;
 }

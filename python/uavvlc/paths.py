@@ -8,12 +8,30 @@ import math
 import os
 import tempfile
 
+import numpy as np
+
 from uavvlc import _core
+
+
+def _plain(value):
+    """`value` with NumPy arrays and scalars turned into lists and Python numbers (JSON's types)."""
+    if isinstance(value, np.ndarray):
+        return _plain(value.tolist())
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
 
 
 def path_entry(planner, gu_count, seed, waypoints, altitude="opt", plan_time_s=None, status=None, info=None):
     """One entry: `waypoints` is an (n, 2) array-like of [x, y] metres starting at the start."""
-    pts = [[float(x), float(y)] for x, y in waypoints]
+    pts = np.asarray(waypoints, dtype=float)  # any array-like of floats: lists, tuples, NumPy arrays
+    if pts.ndim != 2 or pts.shape[1] != 2:
+        raise ValueError(f"waypoints: shape {pts.shape}, must be (n, 2) ([x, y] in metres)")
+    pts = pts.tolist()
     e = {"planner": str(planner), "gu_count": int(gu_count), "altitude": altitude, "seed": int(seed),
          "waypoints": pts}
     if plan_time_s is not None:
@@ -34,7 +52,7 @@ def paths_document(entries, preset=None, env=None, closed_tour=False):
         config["env"] = dict(env)
     if closed_tour:
         config["closed_tour"] = True
-    return {"schema": _core.PATHS_SCHEMA, "config": config, "paths": list(entries)}
+    return {"schema": _core.PATHS_SCHEMA, "config": _plain(config), "paths": _plain(list(entries))}
 
 
 def _first_non_finite(value, where):
@@ -59,12 +77,17 @@ def _check_finite(doc):
 
 
 def write_paths(file, entries, preset=None, env=None, closed_tour=False):
-    """Writes the paths file atomically (temporary file, then rename)."""
+    """Writes the paths file atomically (temporary file, then rename), after the very checks
+    `bench_all score` makes (ValueError naming the entry and field): what is written is scored."""
     doc = paths_document(entries, preset, env, closed_tour)
     _check_finite(doc)
+    _core.check_paths(doc)
     folder = os.path.dirname(os.path.abspath(file))
     fd, tmp = tempfile.mkstemp(prefix=".paths.", dir=folder)
+    umask = os.umask(0)  # mkstemp makes 0600; outputs get 0666 minus the umask, like every other file
+    os.umask(umask)
     try:
+        os.fchmod(fd, 0o666 & ~umask)
         with os.fdopen(fd, "w") as f:
             json.dump(doc, f, allow_nan=False)  # _check_finite has named the culprit already
             f.write("\n")

@@ -3,6 +3,7 @@ action sequence, and Gymnasium's API."""
 import inspect
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -159,3 +160,25 @@ def test_gymnasium_accepts_the_environment_when_installed():
     env = UavVlcEnv(5, 1)
     assert isinstance(env, gymnasium.Env)
     check_env(env, skip_render_check=True)
+
+
+@pytest.mark.parametrize("action", [[float("nan"), 0.0], [0.0, float("inf")], np.array([np.nan, np.nan], np.float32)])
+def test_a_non_finite_action_is_refused_naming_it(action):
+    env = UavVlcEnv(gu_count=5, seed=1)
+    env.reset()
+    with pytest.raises(ValueError, match=re.escape("action = [") + ".*must be 2 finite numbers in \\[-1, 1\\]"):
+        env.step(action)
+    assert env._env.steps == 0 and math.isfinite(env._env.distance_m)  # nothing flown
+
+
+@pytest.mark.parametrize("start", [(float("nan"), 1.0), (1.0, float("inf")), (-1.0, 5.0), (5.0, 100.5)])
+def test_a_non_finite_or_outside_start_is_refused_naming_it(start):
+    env = UavVlcEnv(gu_count=5, seed=1)
+    with pytest.raises(ValueError, match=re.escape("start = (") + ".*must be finite coordinates in \\[0, 100"):
+        env.reset(options={"start": start})
+
+
+@pytest.mark.parametrize("seed", [0, -1, 100001])
+def test_the_environment_takes_the_seeds_bench_all_score_takes(seed):
+    with pytest.raises(ValueError, match=re.escape(f"seed = {seed}: must be an integer in [1, 100000]")):
+        UavVlcEnv(gu_count=5, seed=seed)

@@ -152,3 +152,31 @@ def test_a_nan_written_by_json_dump_exits_2_naming_the_entry_and_field(bench_all
 def test_overflowing_numbers_are_malformed_json_exit_2(bench_all, tmp_path):
     r, out = score_cli(bench_all, tmp_path, '{"schema": "uavvlc.paths/1", "paths": [1e999]}')
     assert r.returncode == 2 and "malformed JSON" in r.stderr and not out.exists()
+
+
+def test_write_paths_takes_numpy_arrays_and_writes_what_score_accepts(bench_all, tmp_path):
+    pts = np.array([[0.0, 0.0], [50.0, 50.0], [100.0, 100.0]], dtype=np.float32)
+    entry = {"planner": "mine", "gu_count": np.int64(4), "altitude": "opt", "seed": 1, "waypoints": pts,
+             "plan_time_s": np.float64(0.5)}
+    file = tmp_path / "p.json"
+    uavvlc.write_paths(str(file), [entry, uavvlc.path_entry("mine", 4, 2, pts)])
+    r = run([bench_all, "score", str(file), "--out", str(tmp_path / "s.json"), "--quiet"])
+    assert r.returncode == 0, r.stderr
+
+
+def test_write_paths_refuses_what_score_would_refuse_and_writes_nothing(tmp_path):
+    outside = uavvlc.path_entry("mine", 4, 1, [[0.0, 0.0], [101.0, 3.0]])
+    with pytest.raises(ValueError, match=re.escape("paths[0].waypoints[1]")):
+        uavvlc.write_paths(str(tmp_path / "p.json"), [outside])
+    with pytest.raises(ValueError, match=re.escape("paths[0].seed")):
+        uavvlc.write_paths(str(tmp_path / "p.json"), [dict(outside, seed=0, waypoints=[[0.0, 0.0]])])
+    assert os.listdir(tmp_path) == []
+
+
+def test_write_paths_creates_the_file_with_the_umask_like_every_output(tmp_path):
+    old = os.umask(0o022)
+    try:
+        uavvlc.write_paths(str(tmp_path / "p.json"), [uavvlc.path_entry("mine", 4, 1, [[0.0, 0.0]])])
+    finally:
+        os.umask(old)
+    assert os.stat(tmp_path / "p.json").st_mode & 0o777 == 0o644

@@ -82,3 +82,12 @@ def test_the_update_timer_reports_a_rate_and_refuses_bad_sizes():
     assert float(fields["updates_per_s"]) > 0 and fields["hidden"] == "8x8" and fields["batch"] == "256"
     r = run([sys.executable, TOOL, "updates", "--buffer", "10"], env=dict(os.environ))
     assert r.returncode == 2 and "--buffer 10" in r.stderr and "[256, 10000000]" in r.stderr
+
+
+def test_a_first_evaluation_after_episode_50_is_logged_without_a_best_yet():
+    mod = _tool_module()
+    lines = []
+    entry = mod.train(5, 1, {"episodes": 51, "eval_every": 60, "step_cap": 2, "learning_starts": 100000,
+                             "warmup": 100000}, log=lines.append)
+    assert any("episode 50" in m and "no evaluation yet" in m for m in lines), lines
+    assert entry["info"]["episodes_run"] == 51
