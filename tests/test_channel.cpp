@@ -1,5 +1,6 @@
 // Worked figures of the channel model (Eqs. 1-2, 8-11), pinned to 1e-6 relative, and the
 // closed-form optimal altitude (Eq. (11)) against a numeric maximisation of f.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,11 +121,10 @@ TEST(Channel, FeasibilityCheck) {
   }
   const Channel cal(preset("paper-calibrated"));
   EXPECT_NO_THROW(check_feasible(cal, 13.0));
-  EXPECT_THROW(check_feasible(cal, 9.0), InputError);    // below h_min
-  EXPECT_THROW(check_feasible(cal, 26.5), InfeasibleError);  // above lambda: empty region
-  try {
-    check_feasible(cal, 30.0);
-  } catch (const InfeasibleError& e) {
-    EXPECT_NE(std::string(e.what()).find("[10, 25.99"), std::string::npos) << e.what();
-  }
+  using ::testing::HasSubstr;
+  EXPECT_THAT([&] { check_feasible(cal, 9.0); },  // below h_min
+              ::testing::ThrowsMessage<InputError>(HasSubstr("altitude h = 9 m is out of range: must be >= h_min_m = 10 m")));
+  EXPECT_THAT([&] { check_feasible(cal, 26.5); },  // above lambda: empty region
+              ::testing::ThrowsMessage<InfeasibleError>(HasSubstr("infeasible physics: at altitude h = 26.5 m")));
+  EXPECT_THAT([&] { check_feasible(cal, 30.0); }, ::testing::ThrowsMessage<InfeasibleError>(HasSubstr("[10, 25.99")));
 }

@@ -1,4 +1,5 @@
 // Parameters: presets, strict JSON loading, and every bad-input path.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "util/errors.hpp"
@@ -24,7 +25,8 @@ TEST(Params, PresetsAsPrinted) {
   EXPECT_EQ(lit.D_m, 100.0);
   EXPECT_EQ(lit.sigma_w2_dBm, -128.82);
   EXPECT_EQ(preset("paper-calibrated").C_th_bps_hz, 6.19);
-  EXPECT_THROW(preset("paper"), InputError);
+  EXPECT_THAT([] { preset("paper"); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("preset = \"paper\" is unknown: must be one of")));
 }
 
 TEST(Params, JsonRoundTrip) {
@@ -64,7 +66,7 @@ TEST(Params, RejectsOutOfRangeNamingTheRange) {
 TEST(Params, ValidateCatchesNaN) {
   EnvParams p;
   p.P_W = std::nan("");
-  EXPECT_THROW(validate(p), InputError);
+  EXPECT_THAT([&] { validate(p); }, ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("P_W = nan is out of range")));
 }
 
 TEST(Params, DescribeListsEveryField) {

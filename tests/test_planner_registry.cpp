@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "bench/lib/config.hpp"
+#include "bench/lib/run_check.hpp"
 #include "bench/lib/sweep.hpp"
 #include "cli_util.hpp"
 #include "env/channel.hpp"
@@ -50,9 +51,15 @@ std::vector<Scenario> small_scenarios() {
 
 }  // namespace
 
-TEST(PlannerRegistry, EveryPlannerReportsItsRegisteredName) {
-  ASSERT_FALSE(planner_names().empty());
-  for (const auto& n : planner_names()) EXPECT_EQ(make_planner(n)->name(), n);
+// The registry holds exactly the planners of planners/planners.def, written out here so that a
+// planner lost from (or added to) the registry without its tests and docs is noticed.
+TEST(PlannerRegistry, HoldsExactlyTheListedPlanners) {
+  auto names = planner_names();
+  std::sort(names.begin(), names.end());
+  const std::vector<std::string> listed = {"aco-route", "aco-rrt", "aco-rrt-raw", "cetsp", "greedy-rrt", "greedy-rrt-raw",
+                                           "scan", "td3", "td3-large", "td3-paper", "td3-plain", "td3-route"};
+  EXPECT_EQ(names, listed);
+  for (const auto& n : names) EXPECT_EQ(make_planner(n)->name(), n);
 }
 
 TEST(PlannerRegistry, HyphenatedNamesComeFromTheirDefIdentifiers) {
@@ -83,7 +90,11 @@ TEST(PlannerRegistry, EveryPlannerServesEveryGuOrSaysItDidNot) {
       const nlohmann::json j = to_json(r, false);
       ASSERT_FALSE(r.replay.flown.empty());
       EXPECT_EQ(r.replay.flown.front(), sc.start);
-      EXPECT_EQ(j.at("served_all").get<bool>(), j.at("served_count").get<int>() == sc.gu_count());
+      // The run as a document stores it passes the read-back checks (served_order: served_count
+      // distinct GUs, served_all consistent, distances finite and >= 0), and the judge's count of
+      // served GUs agrees with its own service events.
+      EXPECT_NO_THROW(check_run(j, n));
+      EXPECT_EQ(static_cast<int>(r.replay.served_order.size()), r.replay.served_count);
       if (j.at("status") == "exact") EXPECT_TRUE(j.at("served_all").get<bool>()) << "exact claims every GU served";
       // Heuristics and the reference serve every GU of these easy layouts; learning planners
       // on a 3-episode budget need not, but then say so.

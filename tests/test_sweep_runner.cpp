@@ -2,6 +2,7 @@
 // parallel), Ctrl-C + resume, and the OMPL benchmark log export. "Identical"
 // means equal after removing the wall-clock keys (runner.hpp strip_timings:
 // every key containing "time" and ending in "_s").
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -14,6 +15,7 @@
 
 #include "bench/lib/ompl_log.hpp"
 #include "bench/lib/runner.hpp"
+#include "util/errors.hpp"
 #include "tests/cli_util.hpp"
 
 extern char** environ;
@@ -52,7 +54,9 @@ TEST(SweepRunner, ShardSpecs) {
   EXPECT_TRUE(in_shard(s, 4));
   EXPECT_TRUE(in_shard(ShardSpec{}, 7));
   for (const char* bad : {"0/2", "3/2", "1/0", "x", "1/", "/2", "-1/2", "1/2/3", "1.5/2"})
-    EXPECT_THROW(parse_shard(bad), std::exception) << bad;
+    EXPECT_THAT([&] { parse_shard(bad); },
+                ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(std::string("--shard ") + bad + ": must be K/N")))
+        << bad;
 }
 
 TEST(SweepRunner, ThreadCountDoesNotChangeTheDocument) {
