@@ -184,7 +184,7 @@ TEST(Td3Agent, UpdateBeforeTheBufferIsReadyThrows) {
   EXPECT_THAT([&] { agent.update(); }, testing::ThrowsMessage<std::logic_error>(testing::HasSubstr("learning_starts = 200")));
   fill_random(agent, 200, 1);
   EXPECT_FALSE(agent.ready());
-  EXPECT_THROW(agent.update(), std::logic_error);
+  EXPECT_THAT([&] { agent.update(); }, testing::ThrowsMessage<std::logic_error>(testing::HasSubstr("holds 200")));
   fill_random(agent, 1, 2);
   agent.update();
   EXPECT_EQ(agent.updates(), 1);

@@ -1,4 +1,5 @@
 // The convergence rule for learning curves that rise and may fall (learning_curve.hpp).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -96,11 +97,14 @@ TEST(LearningCurve, AShorterWindowSeesAFastRiseThatTheBudgetsWindowAveragesAway)
   EXPECT_GT(wide.convergence_episode, 2000);  // 2571: where the creep comes within 5% of its own range
   EXPECT_GT(narrow.convergence_episode, 95);
   EXPECT_LT(narrow.convergence_episode, 130);
-  EXPECT_THROW(analyze_curve(r, {}, -1), std::invalid_argument);
+  EXPECT_THAT([&] { analyze_curve(r, {}, -1); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("window must be >= 0")));
   // A wider band is reached earlier on the rise: 80% of the range instead of 95%.
   const CurveSummary loose = analyze_curve(r, {}, 20, 0.2);
   EXPECT_LT(loose.convergence_episode, narrow.convergence_episode);
   EXPECT_GT(loose.convergence_episode, 75);
-  EXPECT_THROW(analyze_curve(r, {}, 20, 0.0), std::invalid_argument);
-  EXPECT_THROW(analyze_curve(r, {}, 20, 1.0), std::invalid_argument);
+  for (const double band : {0.0, 1.0})
+    EXPECT_THAT([&] { analyze_curve(r, {}, 20, band); },
+                ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("band must be in (0, 1)")))
+        << band;
 }
