@@ -254,8 +254,10 @@ int run(int argc, char** argv) {
   refuse_same_file(f.out, "--out", f.config_file, "--config");  // --resume F --out F is how a sweep is finished
   if (!f.ompl_prefix.empty()) check_writable(f.ompl_prefix + ".log", "--ompl-log");
   if (!f.instances.empty())
-    refuse_options_outside(app, {"--resume", "--shard", "--gu-counts", "--altitudes", "--ompl-log", "--progress-dir"},
-                           "--instance (the instance file fixes the GUs and the altitude; one process, no resume)");
+    refuse_options_outside(app, {"--resume", "--shard", "--gu-counts", "--altitudes", "--ompl-log", "--progress-dir",
+                                 "--threads", "--checkpoint"},
+                           "--instance (the instance file fixes the GUs and the altitude; one process, one thread, "
+                           "no checkpoints or resume)");
   const OutputLock lock(f.out, "--out");  // util/output_lock.hpp: one writer per output
   if (!f.instances.empty()) return run_instance_files(cfg, f.instances, f.best_known, f.out, f.quiet);
   if (!f.best_known.empty()) throw InputError("--best-known: only with --instance");

@@ -94,7 +94,7 @@ TEST(BadInput, OptionsThatDoNotApplyToAnInstanceAreNamed) {
   const std::string inst = (fs::path(UAVVLC_SOURCE_DIR) / "tests/data/cetsp_line5.txt").string();
   const std::string base = "--instance " + inst + " --planners scan --seeds 1 --quiet --out " + (dir / "o.json").string();
   for (const std::string extra : {"--resume x.json", "--shard 1/2", "--gu-counts 10", "--altitudes 12",
-                                  "--progress-dir p"}) {
+                                  "--progress-dir p", "--ompl-log x", "--threads 2", "--checkpoint 5"}) {
     const auto r = run_bench_all(base + " " + extra);
     EXPECT_EQ(r.code, 2) << extra << "\n" << r.output;
     EXPECT_THAT(r.output, HasSubstr(extra.substr(0, extra.find(' ')) + ": does not apply to --instance")) << extra;

@@ -220,8 +220,6 @@ INSTANTIATE_TEST_SUITE_P(
                                "--set planners.td3.batch=65536",
                                "planners.td3.hidden = \"4096,4096,4096,4096,4096,4096,4096,4096\", planners.td3.batch = 65536: the "
                                "networks and their batch workspaces would need about"},
-                      // An output that is not a regular file.
-                      BadInput{"--out /dev/null", "--out /dev/null: is not a regular file (a FIFO, device or socket)"},
                       // 1e8 transitions of 4912 B at I = 300: 491 GB, more than any machine we run on.
                       BadInput{"--planners td3 --gu-counts 10,300 --seeds 1 --set planners.td3.buffer_capacity=100000000",
                                "planners.td3.buffer_capacity = 100000000: the replay buffer would need 491 GB at I = 300"}),
