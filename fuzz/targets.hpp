@@ -134,14 +134,20 @@ inline td3::TrainingState progress_state() {
 // Anything but InputError, or a refused file that changed the state, is a finding.
 inline void td3_progress_input(const std::uint8_t* data, std::size_t size) {
   namespace fs = std::filesystem;
-  static const fs::path dir = fs::temp_directory_path() / ("uavvlc_fuzz_progress_" + std::to_string(::getpid()));
-  static const bool made = [] {
-    fs::create_directories(dir);
-    td3::TrainingState st = progress_state();
-    td3::save_checkpoint(st.agent, (dir / "agent.ckpt").string(), true);
-    return true;
-  }();
-  (void)made;
+  // One folder per process with the agent file, removed when the process ends.
+  static const struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("uavvlc_fuzz_progress_" + std::to_string(::getpid()));
+    Scratch() {
+      fs::create_directories(dir);
+      td3::TrainingState st = progress_state();
+      td3::save_checkpoint(st.agent, (dir / "agent.ckpt").string(), true);
+    }
+    ~Scratch() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } scratch;
+  const fs::path& dir = scratch.dir;
   std::string bytes(reinterpret_cast<const char*>(data), size);
   if (size > 0 && (data[0] & 1)) {
     nlohmann::json j = nlohmann::json::parse(bytes.substr(1), nullptr, false);
