@@ -48,6 +48,11 @@ if(UAVVLC_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation everywhere
 endif()
 add_compile_options(-Wall -Wextra)
+# GCC 12 at -O3 reports overlapping memcpy in std::string's own operator+ (GCC bug 105329,
+# fixed in GCC 13): the warning is about the standard library's inlined code, never ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 option(UAVVLC_WERROR "Treat warnings as errors (CI builds with it)" OFF)
 if(UAVVLC_WERROR)
   add_compile_options(-Werror)

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "bench/lib/config.hpp"
+#include "bench/lib/run_check.hpp"
 #include "bench/lib/sweep.hpp"
 #include "cli_util.hpp"
 #include "env/channel.hpp"
@@ -50,9 +51,15 @@ std::vector<Scenario> small_scenarios() {
 
 }  // namespace
 
-TEST(PlannerRegistry, EveryPlannerReportsItsRegisteredName) {
-  ASSERT_FALSE(planner_names().empty());
-  for (const auto& n : planner_names()) EXPECT_EQ(make_planner(n)->name(), n);
+// The registry holds exactly the planners of planners/planners.def, written out here so that a
+// planner lost from (or added to) the registry without its tests and docs is noticed.
+TEST(PlannerRegistry, HoldsExactlyTheListedPlanners) {
+  auto names = planner_names();
+  std::sort(names.begin(), names.end());
+  const std::vector<std::string> listed = {"aco-route", "aco-rrt", "aco-rrt-raw", "cetsp", "greedy-rrt", "greedy-rrt-raw",
+                                           "scan", "td3", "td3-large", "td3-paper", "td3-plain", "td3-route"};
+  EXPECT_EQ(names, listed);
+  for (const auto& n : names) EXPECT_EQ(make_planner(n)->name(), n);
 }
 
 TEST(PlannerRegistry, HyphenatedNamesComeFromTheirDefIdentifiers) {
@@ -94,9 +101,16 @@ TEST(PlannerRegistry, EveryPlannerServesEveryGuOrSaysItDidNot) {
       EXPECT_EQ(j.at("status") == "exact", r.replay.complete) << j.at("status");
       EXPECT_NE(j.at("status"), "timeout");  // nothing stopped it
       EXPECT_NE(j.at("status"), "failed");   // it gave a path
+      // The run as a document stores it passes the read-back checks (served_order: served_count
+      // distinct GUs, served_all consistent, distances finite and >= 0), and the judge's count of
+      // served GUs agrees with its own service events.
+      EXPECT_NO_THROW(check_run(j, n));
+      EXPECT_EQ(static_cast<int>(r.replay.served_order.size()), r.replay.served_count);
       // Heuristics and the reference serve every GU of these easy layouts; learning planners
       // on a 3-episode budget need not, but then say so.
-      if (!learner) EXPECT_TRUE(j.at("served_all").get<bool>());
+      if (!learner) {
+        EXPECT_TRUE(j.at("served_all").get<bool>());
+      }
       EXPECT_LE(r.replay.max_slot_m, sc.d_max_m + 1e-9);
     }
   }

@@ -30,6 +30,7 @@ import json
 import math
 import os
 import sys
+import zlib
 
 import matplotlib
 
@@ -46,6 +47,14 @@ PLANNER_ORDER = ["scan", "greedy-rrt", "greedy-rrt-raw", "aco-rrt", "aco-rrt-raw
 TRAJ_PREFERENCE = ["td3", "aco-rrt", "greedy-rrt", "cetsp", "scan"]
 RETURN_KEYS = ["return", "episode_return", "returns", "reward"]
 plt.rcParams["svg.hashsalt"] = "uavvlc"  # reproducible SVG ids
+
+
+def planner_colour(p):
+    """One colour per planner in every figure, whatever runs a document holds or their order:
+    the known planners by their place in PLANNER_ORDER, any other by a hash of its name."""
+    palette = plt.get_cmap("tab20").colors
+    k = PLANNER_ORDER.index(p) if p in PLANNER_ORDER else len(PLANNER_ORDER) + zlib.crc32(p.encode()) % 8
+    return palette[(2 * k + k // 10) % len(palette)]
 
 
 class InputError(Exception):
@@ -120,6 +129,13 @@ def merge(paths):
             if a != b:
                 raise InputError(f"{p}: {key} differs from {paths[0]}; runs of different environments "
                                  "cannot share a figure")
+        # A closed tour also flies back to the start: its distances are not comparable with open paths.
+        tour = [bool(x["config"].get("closed_tour", False)) for x in (ref, d)]
+        if tour[0] != tour[1]:
+            kind = {True: "a closed tour", False: "an open path"}
+            raise InputError(f"{p}: config.closed_tour is {str(tour[1]).lower()} ({kind[tour[1]]}) but "
+                             f"{str(tour[0]).lower()} in {paths[0]} ({kind[tour[0]]}); closed-tour and open-path "
+                             "documents cannot share a figure: plot them separately")
     runs, seen = [], set()
     for p, d in zip(paths, docs):
         for r in d["runs"]:
@@ -167,11 +183,34 @@ def cell_stats(runs):
     return cells
 
 
+def write_atomic(path, write):
+    """write(tmp) into a temporary file beside `path`, then a rename: a full disk or a crash
+    leaves the previous `path` (or none), never a truncated one."""
+    tmp = f"{path}.tmp.{os.getpid()}"
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_text(path, text):
+    def write(tmp):
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
+    write_atomic(path, write)
+
+
 def save(fig, out, name, written):
-    for ext in ("png", "svg"):
-        meta = {"Date": None} if ext == "svg" else {"Software": None}
-        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=150, bbox_inches="tight", metadata=meta)
-    plt.close(fig)
+    try:
+        for ext in ("png", "svg"):
+            meta = {"Date": None} if ext == "svg" else {"Software": None}
+            write_atomic(os.path.join(out, f"{name}.{ext}"),
+                         lambda tmp: fig.savefig(tmp, format=ext, dpi=150, bbox_inches="tight", metadata=meta))
+    finally:
+        plt.close(fig)
     written.append(name)
 
 
@@ -356,7 +395,7 @@ def fig2c(runs, args, out, written, notes, lines):
             stats = [mean_std([y[k] for y in ys]) for k in range(n)]
             m = [s[0] for s in stats]
             sd = [s[1] for s in stats]
-            line, = ax.plot(eps, m, lw=1.2, label=f"{p} ({len(curves)} seeds)")
+            line, = ax.plot(eps, m, lw=1.2, color=planner_colour(p), label=f"{p} ({len(curves)} seeds)")
             ax.fill_between(eps, [a - b for a, b in zip(m, sd)], [a + b for a, b in zip(m, sd)],
                             color=line.get_color(), alpha=0.2, lw=0)
             conv = [c[1] for c in curves if is_num(c[1])]
@@ -389,14 +428,17 @@ def fig3(cells, h_opt, out, written, notes):
         Is = [I for I in Is if I not in none]
         if Is:
             ax.errorbar(Is, [at_opt[(p, I)]["mean"] for I in Is], yerr=[at_opt[(p, I)]["std"] for I in Is],
-                        marker="o", capsize=3, label=p)
+                        marker="o", capsize=3, color=planner_colour(p), label=p)
     lb = {}
     for (p, I), c in at_opt.items():
         lb.setdefault(I, {}).update(c["lb"])  # the bound belongs to the scenario (I, seed)
     lb = {I: mean_std(list(v.values()))[0] for I, v in lb.items() if v}
     if lb:
         Is = sorted(lb)
-        ax.plot(Is, [lb[I] for I in Is], "k--", lw=1, label="lower bound (mean over seeds)")
+        # On top, dashed with crosses: where a planner's line coincides with the bound (cetsp),
+        # both stay visible.
+        ax.plot(Is, [lb[I] for I in Is], "k--", lw=1.4, marker="x", ms=7, zorder=5, dashes=(4, 4),
+                label="lower bound (mean over seeds)")
     else:
         notes.append("Fig. 3: no run carries lower_bound_m; the lower bound is left out.")
     ax.set_xticks(sorted({I for _, I in at_opt}))
@@ -420,12 +462,11 @@ def fig3_split(at_opt, h_opt, out, written, notes, lines):
             for k, c in cells.items()}
     fig, ax = plt.subplots(figsize=(max(6.4, 0.25 * len(planners) * len(Is) + 2), 4.4))
     width = 0.8 / len(planners)
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for j, p in enumerate(planners):
         xs = [k + (j - (len(planners) - 1) / 2) * width for k, I in enumerate(Is) if (p, I) in mean]
         o = [100 * mean[(p, I)][0] for I in Is if (p, I) in mean]
         r = [100 * mean[(p, I)][1] for I in Is if (p, I) in mean]
-        col = colours[j % len(colours)]
+        col = planner_colour(p)
         ax.bar(xs, o, width, color=col, label=f"{p}: order")
         ax.bar(xs, r, width, bottom=o, color=col, alpha=0.45, hatch="//", edgecolor=col, label=f"{p}: routing")
     ax.set_xticks(range(len(Is)), [str(I) for I in Is])
@@ -480,12 +521,23 @@ def main(argv=None):
         fig2a(cells, args.h_opt, args.out, written, notes, lines)
         fig2b(runs, args, args.out, written, notes)
         fig2c(runs, args, args.out, written, notes, lines)
+        write_reports(args, runs, docs, at_opt, written, notes, lines)
     except InputError as e:
         print(f"plot_figures: error: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # a full disk, a folder that cannot be written: the previous outputs stay
+        print(f"plot_figures: error: cannot write {e.filename or args.out}: {e.strerror}", file=sys.stderr)
+        return 2
+    for n in notes:
+        print(f"plot_figures: note: {n}", file=sys.stderr)
+    for n in written:
+        print(f"plot_figures: wrote {os.path.join(args.out, n)}.png/.svg")
+    return 0
+
+
+def write_reports(args, runs, docs, at_opt, written, notes, lines):
     rows = table(at_opt) if at_opt else ["(no run at h*)"]
-    with open(os.path.join(args.out, "table.md"), "w", encoding="utf-8") as f:
-        f.write("\n".join(rows) + "\n")
+    write_text(os.path.join(args.out, "table.md"), "\n".join(rows) + "\n")
     inputs = [f"- `{os.path.basename(p)}`: profile {d['config'].get('profile', '?')}, "
               f"{len(d['runs'])} runs, planners {', '.join(order({r['planner'] for r in d['runs']}))}; "
               f"{claims.provenance_line(p, d)}" for p, d in zip(args.files, docs)]
@@ -496,13 +548,7 @@ def main(argv=None):
               + rows + [""] + lines + ["## Paper claims, measured", ""]
               + (claims.fig3_claims(runs, args.h_opt) or ["- (no planner present)"])
               + ["", "## Notes (left out, never faked)", ""] + ([f"- {n}" for n in notes] or ["- none"]))
-    with open(os.path.join(args.out, "report.md"), "w", encoding="utf-8") as f:
-        f.write("\n".join(report) + "\n")
-    for n in notes:
-        print(f"plot_figures: note: {n}", file=sys.stderr)
-    for n in written:
-        print(f"plot_figures: wrote {os.path.join(args.out, n)}.png/.svg")
-    return 0
+    write_text(os.path.join(args.out, "report.md"), "\n".join(report) + "\n")
 
 
 if __name__ == "__main__":

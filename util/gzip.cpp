@@ -8,7 +8,7 @@
 
 namespace uavvlc {
 
-std::string read_file_maybe_gzip(const std::string& path, const std::string& what) {
+std::string read_file_maybe_gzip(const std::string& path, const std::string& what, std::size_t cap) {
   const std::unique_ptr<gzFile_s, int (*)(gzFile)> f(gzopen(path.c_str(), "rb"), &gzclose);
   if (!f) throw InputError(what + " " + path + ": cannot be read");
   std::string out;
@@ -20,6 +20,9 @@ std::string read_file_maybe_gzip(const std::string& path, const std::string& wha
       throw InputError(what + " " + path + ": cannot be read (damaged gzip data: " + gzerror(f.get(), &code) + ")");
     }
     if (n == 0) break;
+    if (out.size() + static_cast<std::size_t>(n) > cap)
+      throw InputError(what + " " + path + ": larger than " + std::to_string(cap >> 20) +
+                       " MiB once inflated, the most the suite reads from one input file");
     out.append(buf, static_cast<std::size_t>(n));
   }
   // At the end of a cut-off stream gzread returns what it has and flags Z_BUF_ERROR.

@@ -10,6 +10,7 @@
 
 #include "util/errors.hpp"
 #include "util/text.hpp"
+#include "util/files.hpp"
 
 namespace uavvlc {
 namespace {
@@ -159,8 +160,7 @@ CetspInstance parse_cetsp_instance(std::istream& in, const std::string& name, do
 }
 
 CetspInstance load_cetsp_instance(const std::string& path, double d_max_m) {
-  std::ifstream f(path);
-  if (!f) throw InputError("--instance " + path + ": cannot be read");
+  std::istringstream f(read_text_capped(path, "--instance"));  // util/files.hpp: bounded, no NUL bytes
   return parse_cetsp_instance(f, path, d_max_m);
 }
 

@@ -17,111 +17,18 @@
 #include "util/text.hpp"
 #include "planners/planner.hpp"
 #include "planners/td3/learning_curve.hpp"
+#include "planners/td3/memory_estimate.hpp"
 #include "planners/td3/n_step.hpp"
 #include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
+#include "planners/td3/td3_options.hpp"
+#include "planners/td3/progress_bar.hpp"
 #include "planners/td3/training.hpp"
 #include "planners/allocators.hpp"
 
 namespace uavvlc {
 namespace {
 using namespace td3;
-
-// What distinguishes the registered variants (docs/planners.md): their extra reward, and
-// whether the deviations of docs/td3.md are on. rho: "suitable" 0.1 and "large" 2.0 per
-// metre approached (Fig. 2(c)); rho_guide: the guide beyond the reception radius.
-struct Variant {
-  const char* name;
-  double rho, rho_guide;
-  bool deviations;
-};
-constexpr Variant kVariants[] = {
-    {"td3", 0.1, 0.05, true},
-    {"td3-plain", 0.0, 0.0, true},
-    {"td3-large", 2.0, 0.05, true},
-    {"td3-paper", 0.1, 0.0, false},
-};
-
-enum class RewardForm { difference, level };
-enum class ConForm { printed, clamped };
-enum class AtCap { bootstrap, terminal };
-enum class ActionForm { vector, angle };
-enum class ExplSchedule { episode, budget };
-enum class HeadingNoise { clip, wrap };
-enum class Select { best, final };
-
-// "64,64" for {64, 64}: how the `hidden` parameter spells Td3Hyper's layer widths.
-std::string widths_text(const std::vector<int>& widths) {
-  std::string out;
-  for (int w : widths) out += (out.empty() ? "" : ",") + std::to_string(w);
-  return out;
-}
-
-// Every parameter of a TD3 planner; Td3Planner's constructor binds each to its name. Where
-// Td3Hyper (the engine's own struct) has the value, the default is read from it, not repeated.
-struct Td3Options {
-  int episodes = 300, step_cap = 300;
-  AtCap at_cap = AtCap::bootstrap;
-  std::string hidden = widths_text(Td3Hyper{}.actor_hidden);
-  PheromoneReward reward;  // kappa_cov, kappa_dis, rho, P_ob, kappa_r_dis, rho_guide
-  RewardForm reward_form = RewardForm::difference;
-  ConForm con_form = ConForm::printed;
-  int nearest_k = 3;
-  ActionForm action = ActionForm::vector;
-  int warmup = Td3Hyper{}.learning_starts;
-  ExplSchedule expl_schedule = ExplSchedule::episode;
-  double expl_noise = 1.0, expl_decay = 0.999, expl_floor = 0.0;
-  int batch = Td3Hyper{}.batch, learning_starts = Td3Hyper{}.learning_starts,
-      buffer_capacity = Td3Hyper{}.buffer_capacity, policy_delay = Td3Hyper{}.policy_delay;
-  // Stored as double (the JSON config records these values); Td3Hyper holds them as float.
-  double lr = Td3Hyper{}.lr, gamma = Td3Hyper{}.gamma, tau = Td3Hyper{}.tau,
-         policy_noise = Td3Hyper{}.policy_noise, noise_clip = Td3Hyper{}.noise_clip, grad_clip = Td3Hyper{}.grad_clip;
-  HeadingNoise heading_noise = HeadingNoise::clip;
-  double random_start = 0.5;
-  int updates_per_step = 1, n_step = 1;  // levers (docs/td3.md): 1 and 1 are the authors' TD3
-  int eval_every = 1;
-  Select select = Select::best;
-  bool progress = true;
-};
-
-Td3Options defaults_of(const Variant& v) {
-  Td3Options o;
-  o.reward.rho = v.rho;
-  o.reward.rho_guide = v.rho_guide;
-  if (!v.deviations) {  // the paper as printed (docs/td3.md, "The deviations")
-    o.reward_form = RewardForm::level;
-    o.nearest_k = 0;
-    o.action = ActionForm::angle;
-    o.warmup = 0;
-    o.expl_noise = 0.6;
-    o.random_start = 0.0;
-  }
-  return o;
-}
-
-// Greedy roll-out of `actor` (no noise) until completion or the step cap.
-Rollout greedy_rollout(const Mlp& actor, PheromoneEnv& env) {
-  MlpWorkspace ws;
-  actor.prepare(ws, 1);
-  VecF s, s2;
-  env.reset(s);
-  Rollout r;
-  r.path.push_back(env.mission().position());
-  bool done = env.mission().complete();
-  while (!done) {
-    ws.act[0].col(0) = s;
-    const VecF a = actor.forward(ws).col(0);
-    const EnvStep st = env.step(a, s2);
-    r.path.push_back(env.mission().position());
-    s.swap(s2);
-    done = st.terminal || st.truncated;
-  }
-  r.served = env.mission().served_count();
-  r.complete = env.mission().complete();
-  r.distance_m = env.mission().distance();
-  r.slots = env.mission().slots();
-  return r;
-}
 
 // [-1, 1] is one turn of the heading (theta = pi (a + 1)): wrap a into it.
 float wrap_unit(float a) {
@@ -130,28 +37,6 @@ float wrap_unit(float a) {
   return u - 1.0f;
 }
 
-// A one-line progress bar on stderr, about 100 updates per run, only when stderr is a terminal.
-class ProgressBar {
- public:
-  ProgressBar(bool wanted, std::string name, int gu_count, int episodes)
-      : on_(wanted && isatty(STDERR_FILENO)), name_(std::move(name)), I_(gu_count), episodes_(episodes) {}
-  ~ProgressBar() {
-    if (on_) std::fprintf(stderr, "\n");
-  }
-  void update(int done, double ret, int served, const Rollout& best) const {
-    if (!on_ || (done % std::max(1, episodes_ / 100) != 0 && done != episodes_)) return;
-    const int w = 30, filled = static_cast<int>(w * (done + 0.0) / episodes_);
-    std::fprintf(stderr, "\r%s I=%d [%.*s%*s] %d/%d ret %.2f served %d/%d best %d/%d %.0f m ", name_.c_str(), I_, filled,
-                 "##############################", w - filled, "", done, episodes_, ret, served, I_, best.served, I_,
-                 best.distance_m);
-  }
-
- private:
-  bool on_;
-  std::string name_;
-  int I_, episodes_;
-};
-
 class Td3Planner final : public Planner {
  public:
   explicit Td3Planner(const Variant& v) : o_(defaults_of(v)) { declare_all(); }
@@ -159,8 +44,10 @@ class Td3Planner final : public Planner {
   PlanOutput solve(const Scenario& sc, std::uint64_t seed, const TerminationCondition& stop) override;
   // The replay buffer is allocated whole when training starts: refuse one that cannot fit.
   void check_resources(int gu_count) const override {
-    check_buffer_fits("planners." + name() + ".buffer_capacity", o_.buffer_capacity,
-                      PheromoneEnv::state_dim_for(gu_count, o_.nearest_k), PheromoneEnv::action_dim(), gu_count);
+    const int sd = PheromoneEnv::state_dim_for(gu_count, o_.nearest_k), ad = PheromoneEnv::action_dim();
+    check_buffer_fits("planners." + name() + ".buffer_capacity", o_.buffer_capacity, sd, ad, gu_count);
+    check_networks_fit("planners." + name(), o_.hidden, sd, ad, hyper(), gu_count,  // memory_estimate.hpp
+                       ReplayBuffer::bytes_for(sd, ad, o_.buffer_capacity), physical_memory_bytes());
   }
 
  private:
@@ -360,7 +247,9 @@ EpisodeStats Td3Planner::train_episode(const Scenario& sc, PheromoneEnv& env, Td
 nlohmann::json Td3Planner::fingerprint(const Scenario& sc, std::uint64_t seed) const {
   nlohmann::json params = this->params();
   params.erase("progress");
-  return {{"planner", name()}, {"params", params}, {"scenario", sc}, {"seed", seed}};
+  nlohmann::json fp = {{"planner", name()}, {"params", params}, {"scenario", sc}, {"seed", seed}};
+  if (!progress_file().context.empty()) fp["context"] = progress_file().context;  // the sweep's config
+  return fp;
 }
 
 // Algorithm 1's outer loop from st.episode on, with a greedy evaluation every eval_every
@@ -412,7 +301,7 @@ PlanOutput Td3Planner::solve(const Scenario& sc, std::uint64_t seed, const Termi
                    Rng(mix_seed(seed, 0xE8))};
   st.best = {st.agent.actor(), {}, 0, false};
   const nlohmann::json fp = fingerprint(sc, seed);
-  if (!progress_file().path.empty()) load_progress(st, progress_file().path, fp);
+  if (!progress_file().path.empty() && progress_file().resume) load_progress(st, progress_file().path, fp);
   const bool stopped = train(sc, env, eval_env, st, stop, fp);
 
   const Rollout final_r = greedy_rollout(st.agent.actor(), eval_env);

@@ -4,12 +4,14 @@
 // progress file holds, so that a stopped training goes on to the result it would have had.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "geom/geometry.hpp"
 #include "util/rng.hpp"
+#include "planners/td3/pheromone_env.hpp"
 #include "planners/td3/td3_agent.hpp"
 
 namespace uavvlc::td3 {
@@ -24,6 +26,9 @@ struct Rollout {
 };
 void to_json(nlohmann::json& j, const Rollout& r);
 void from_json(const nlohmann::json& j, Rollout& r);
+
+/// Greedy roll-out of `actor` (no noise) on `env` until completion or the step cap.
+Rollout greedy_rollout(const Mlp& actor, PheromoneEnv& env);
 
 /// Better greedy result: more GUs served, then shorter.
 bool better(const Rollout& a, const Rollout& b);
@@ -65,6 +70,7 @@ struct Snapshot {
 
 /// A training run between two episodes: everything the episodes still to come depend on.
 struct TrainingState {
+  TrainingState(Td3Agent a, Rng e) : agent(std::move(a)), explore(e) {}
   Td3Agent agent;
   Rng explore;  // exploration noise, warm-up actions and random starts
   LearningCurve curve;
