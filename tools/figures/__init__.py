@@ -1,0 +1,1 @@
+"""Helpers of tools/plot_figures.py: reading bench documents, writing figures and tables."""
