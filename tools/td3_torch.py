@@ -179,6 +179,24 @@ def explore_action(agent, s, sigma, rng, p, vector, transitions):
     return a.astype(np.float32)
 
 
+def run_episode(agent, env, start, sigma, rng, p, vector, transitions):
+    """One training episode (the authors' TD3.py loop): returns its return, its slots and the
+    transition count after it."""
+    s, info = env.reset(options={"start": start})
+    ret, done = 0.0, info["complete"]
+    while not done:
+        a = explore_action(agent, s, sigma, rng, p, vector, transitions)
+        transitions += 1
+        s2, r, term, trunc, info = env.step(a)
+        agent.remember(s, a, r, s2, term or (trunc and p["at_cap"] == "terminal"))  # at_cap = bootstrap: truncation bootstraps
+        for _ in range(p["updates_per_step"]):
+            if agent.size > p["learning_starts"]:
+                agent.update(rng)
+        ret += r
+        s, done = s2, term or trunc
+    return ret, info["slots"], transitions
+
+
 def train(gu_count, seed, overrides=None, max_steps=None, log=None):
     """One training run on scenario (seed, I); returns the paths-file entry of its roll-out."""
     p = uavvlc.planner_params("td3", overrides)
@@ -199,20 +217,9 @@ def train(gu_count, seed, overrides=None, max_steps=None, log=None):
         start = None
         if p["random_start"] > 0.0 and rng.random() < p["random_start"]:
             start = (rng.uniform(0.0, area), rng.uniform(0.0, area))
-        s, info = env.reset(options={"start": start})
-        ret, done = 0.0, info["complete"]
-        while not done:
-            a = explore_action(agent, s, sigma, rng, p, vector, transitions)
-            transitions += 1
-            s2, r, term, trunc, info = env.step(a)
-            agent.remember(s, a, r, s2, term or (trunc and p["at_cap"] == "terminal"))  # at_cap = bootstrap: truncation bootstraps
-            for _ in range(p["updates_per_step"]):
-                if agent.size > p["learning_starts"]:
-                    agent.update(rng)
-            ret += r
-            s, done = s2, term or trunc
+        ret, slots, transitions = run_episode(agent, env, start, sigma, rng, p, vector, transitions)
         returns.append(ret)
-        lengths.append(info["slots"])
+        lengths.append(slots)
         if (ep + 1) % p["eval_every"] == 0 or ep + 1 == p["episodes"]:
             g = greedy_rollout(agent.actor, eval_env)
             evals.append({"episode": ep + 1, "distance_m": g["distance_m"], "served": g["served"],
