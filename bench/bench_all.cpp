@@ -118,10 +118,10 @@ std::string footer() {
          "  \"complete\": false, finish with --resume); 1 internal failure.";
 }
 
-// The range of a td3 planner's `episodes`, which --td3-episodes sets for every variant.
-const ParamInfo& td3_episodes_param() {
-  static const auto planner = make_planner("td3");
-  for (const auto& p : planner->declared_params())
+// The range of a td3 planner's `episodes`, which --td3-episodes sets for every variant. A copy:
+// declared_params() returns its list by value, so a reference into it would dangle.
+ParamInfo td3_episodes_param() {
+  for (const auto& p : make_planner("td3")->declared_params())
     if (p.name == "episodes") return p;
   throw std::logic_error("td3 declares no episodes");
 }
